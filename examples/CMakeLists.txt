@@ -1,0 +1,5 @@
+add_executable(worked_example worked_example.cpp)
+target_link_libraries(worked_example PRIVATE rtri::rtri)
+if(TARGET rtri_warnings)
+  target_link_libraries(worked_example PRIVATE rtri_warnings)
+endif()

@@ -1,0 +1,29 @@
+add_executable(fast_mode_test fast_mode_test.cpp)
+target_include_directories(fast_mode_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+target_link_libraries(fast_mode_test PRIVATE rtri::rtri rtri_warnings GTest::gtest_main)
+gtest_discover_tests(fast_mode_test TEST_PREFIX unit.)
+
+# Compile-time contracts: each of these translation units must be refused by the compiler with
+# the header's own message (a refusal for any other reason does not match the expression).
+set(_rtri_cc ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -I${PROJECT_SOURCE_DIR}/src)
+add_test(NAME compile.fast_math_is_refused
+  COMMAND ${_rtri_cc} -ffast-math ${CMAKE_CURRENT_SOURCE_DIR}/compile/include_only.cpp)
+set_tests_properties(compile.fast_math_is_refused PROPERTIES
+  PASS_REGULAR_EXPRESSION "rtri: -ffast-math/-ffinite-math-only lets the compiler remove")
+add_test(NAME compile.finite_math_only_is_refused
+  COMMAND ${_rtri_cc} -ffinite-math-only ${CMAKE_CURRENT_SOURCE_DIR}/compile/include_only.cpp)
+set_tests_properties(compile.finite_math_only_is_refused PROPERTIES
+  PASS_REGULAR_EXPRESSION "rtri: -ffast-math/-ffinite-math-only lets the compiler remove")
+add_test(NAME compile.fast_math_opt_in_compiles
+  COMMAND ${_rtri_cc} -ffast-math -DRTRI_ALLOW_FAST_MATH -Wall -Wextra -Wpedantic -Werror
+          ${CMAKE_CURRENT_SOURCE_DIR}/compile/include_only.cpp)
+add_test(NAME compile.plain_build_compiles
+  COMMAND ${_rtri_cc} -Wall -Wextra -Wpedantic -Werror ${CMAKE_CURRENT_SOURCE_DIR}/compile/include_only.cpp)
+add_test(NAME compile.unimplemented_mode_is_refused
+  COMMAND ${_rtri_cc} ${CMAKE_CURRENT_SOURCE_DIR}/compile/select_exact.cpp)
+set_tests_properties(compile.unimplemented_mode_is_refused PROPERTIES
+  PASS_REGULAR_EXPRESSION "mode::watertight and mode::exact are not implemented yet")
+add_test(NAME compile.options_must_derive_from_defaults
+  COMMAND ${_rtri_cc} ${CMAKE_CURRENT_SOURCE_DIR}/compile/not_derived.cpp)
+set_tests_properties(compile.options_must_derive_from_defaults PROPERTIES
+  PASS_REGULAR_EXPRESSION "an Options type derives from rtri::defaults")
