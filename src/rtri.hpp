@@ -27,7 +27,7 @@
 //
 //    rtri::intersect<Options>(ray, v0, v1, v2)   -> hit<T>   /// the test on three vertices
 //    rtri::intersect<Options>(ray, triangle)     -> hit<T>   /// the same test, edges precomputed:
-//                                                            /// bitwise the same result
+//                                                            /// bitwise the same result (fast mode)
 //    rtri::precompute(v0, v1, v2)                -> triangle<T>
 //    rtri::terms_of(ray, v0, v1, v2)             -> terms<T> /// every intermediate of the solve
 //
@@ -48,12 +48,23 @@
 //  OPTIONS  (compile time; derive from rtri::defaults and override what you need)
 // ============================================================================================
 //    mode              rtri::mode::fast        fast: Möller–Trumbore in T, the proven error band
-//                                              of proofs/03-fast-mode.md. watertight and exact are
-//                                              reserved names; selecting them does not compile yet.
+//                                              of proofs/03-fast-mode.md.
+//                                              exact: the decision equals the exact rational one
+//                                              for every finite input; t, u, v are the exact
+//                                              values correctly rounded to T. A double filter
+//                                              with proven bounds, and an exact fallback in
+//                                              dyadic big-integer arithmetic (proofs/06-exact.md).
+//                                              epsilon has no effect; non-finite input is always
+//                                              a miss; an exact t beyond T's range is a miss.
+//                                              watertight is a reserved name (not implemented).
 //    cull              rtri::cull::none        none | back (reject det < 0) | front (reject det > 0).
 //                                              det = 0 is a miss under every option.
 //    edges             rtri::edges::closed     closed: a point on an edge or vertex is a hit.
-//                                              (unique is reserved for the robust modes.)
+//                                              unique (exact mode): an edge function that is
+//                                              exactly 0 takes the sign it has when the ray origin
+//                                              moves by (ε, ε², ε³), so on a closed, consistently
+//                                              oriented mesh every crossing counts exactly once —
+//                                              through vertices, along edges, in face planes.
 //    epsilon           rtri::epsilon::relative how the det test treats "det ≈ 0":
 //                        none      det ≠ 0 exactly (with culling: det > 0 or det < 0).
 //                        absolute  |det| > absolute_epsilon, the 1997 paper's test. NOT scale
@@ -82,6 +93,11 @@
 //  * Outside the decision bands of proofs/03-fast-mode.md the decision equals the exact one,
 //    and t, u, v are within the bounds E_t, E_u, E_v derived there, provided no intermediate
 //    overflows or underflows. The bounds hold under -ffp-contract=fast and =off.
+//  * Exact mode: the decision is the exact one for every finite input (huge, tiny and subnormal
+//    included), under every cull option and interval; t, u, v are correctly rounded. The exact
+//    fallback runs only when the filter cannot certify a sign or a rounding; it uses about
+//    60 KiB of stack for double input and 6 KiB for float. Define RTRI_FALLBACK_COUNTER as an
+//    integer lvalue to count its calls.
 //  * -ffast-math / -ffinite-math-only let the compiler delete the NaN and Inf checks: this
 //    header refuses to compile under them unless RTRI_ALLOW_FAST_MATH is defined, in which
 //    case the guarantees about NaN and Inf input are void.
@@ -97,6 +113,7 @@ RTRI_ALLOW_FAST_MATH to accept that NaN/Inf input is then undefined."
 #endif
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <type_traits>
 
@@ -160,6 +177,15 @@ template <>
 inline constexpr float fast_det<float> = 0x1.c01p-22f;
 template <>
 inline constexpr double fast_det<double> = 0x1.c0000000001p-51;
+
+/// exact_filter: for exact mode's double evaluation of det, u·det, v·det, t·det from float or
+/// double input, |fl(x) − x| ≤ exact_filter · fl(M), M the product of the max-norms of the
+/// three vectors of x's triple product (6 monomials, ≤ 8 stacked roundings): 6·γ(8)/(1 − u)^5
+/// rounded up, u = 2^-53. proofs/06-exact.md § filter; proofs/gappa/exact_filter.g.
+inline constexpr double exact_filter = 0x1.8000000000010p-48;
+/// exact_filter_sum: the same for (det − u·det) − v·det and t·det − tmin·det, against the sum
+/// of the M of their parts: 60·u (1 + 2^-48). proofs/06-exact.md § filter.
+inline constexpr double exact_filter_sum = 0x1.e000000000010p-48;
 
 }  // namespace bounds
 
@@ -228,10 +254,10 @@ template <class O>
 constexpr void check_options() noexcept {
   static_assert(std::is_base_of_v<defaults, O>,
                 "rtri: an Options type derives from rtri::defaults and overrides members");
-  static_assert(O::mode == mode::fast,
-                "rtri: mode::watertight and mode::exact are not implemented yet (issue 4)");
-  static_assert(O::edges == edges::closed,
-                "rtri: edges::unique needs a robust mode, which is not implemented yet (issue 4)");
+  static_assert(O::mode == mode::fast || O::mode == mode::exact,
+                "rtri: mode::watertight is not implemented yet (issue 4)");
+  static_assert(O::edges == edges::closed || O::mode == mode::exact,
+                "rtri: edges::unique needs mode::exact: fast mode cannot count a crossing once");
 }
 
 /// Fast mode (Möller–Trumbore in T). Returns the hit under Options O; see the header comment.
@@ -295,6 +321,515 @@ hit<T> fast_kernel(const ray<T>& r, const vec3<T>& v0, const vec3<T>& e0,
   return h;
 }
 
+// ============================================================================================
+//  Exact mode: a floating-point filter with an exact fallback.
+//
+//  The hit/miss decision is a conjunction of signs of exact polynomials in the inputs:
+//      det,  nu = u·det,  nv = v·det,  nw = det − nu − nv = (1 − u − v)·det,
+//      nt − tmin·det,  tmax·det − nt.
+//  The filter evaluates them in double with the error bounds exact_filter* (proofs/06-exact.md);
+//  a sign it certifies is the exact sign. Only when a needed sign is not certified, or when the
+//  rounding of an output is not certified, does exact_slow() evaluate everything with exact
+//  dyadic arithmetic (big integers times powers of two), standard library only.
+// ============================================================================================
+
+/// Magnitude-and-sign big integer with N 32-bit limbs, little-endian, no heap. Only the limbs
+/// below n are meaningful; s is -1, 0 or +1 and is 0 exactly when n == 0.
+template <int N>
+struct bigint {
+  std::uint32_t w[N];
+  int n;
+  int s;
+};
+
+template <int N>
+inline void big_copy(bigint<N>& r, const bigint<N>& a) noexcept {
+  for (int i = 0; i < a.n; ++i) r.w[i] = a.w[i];
+  r.n = a.n;
+  r.s = a.s;
+}
+template <int N>
+inline void big_set_u64(bigint<N>& r, std::uint64_t m) noexcept {
+  r.w[0] = static_cast<std::uint32_t>(m);
+  r.w[1] = static_cast<std::uint32_t>(m >> 32);
+  r.n = r.w[1] ? 2 : (r.w[0] ? 1 : 0);
+  r.s = r.n ? 1 : 0;
+}
+template <int N>
+inline int big_cmp_mag(const bigint<N>& a, const bigint<N>& b) noexcept {
+  if (a.n != b.n) return a.n < b.n ? -1 : 1;
+  for (int i = a.n - 1; i >= 0; --i) {
+    if (a.w[i] != b.w[i]) return a.w[i] < b.w[i] ? -1 : 1;
+  }
+  return 0;
+}
+template <int N>
+inline void big_trim(bigint<N>& r) noexcept {
+  while (r.n > 0 && r.w[r.n - 1] == 0) --r.n;
+  if (r.n == 0) r.s = 0;
+}
+/// r = |a| + |b| (r may alias neither).
+template <int N>
+inline void big_add_mag(bigint<N>& r, const bigint<N>& a, const bigint<N>& b) noexcept {
+  const bigint<N>& x = a.n >= b.n ? a : b;
+  const bigint<N>& y = a.n >= b.n ? b : a;
+  std::uint64_t carry = 0;
+  for (int i = 0; i < x.n; ++i) {
+    carry += std::uint64_t(x.w[i]) + (i < y.n ? y.w[i] : 0u);
+    r.w[i] = static_cast<std::uint32_t>(carry);
+    carry >>= 32;
+  }
+  r.n = x.n;
+  if (carry) r.w[r.n++] = static_cast<std::uint32_t>(carry);
+}
+/// r = |a| − |b| for |a| ≥ |b| (r may alias neither).
+template <int N>
+inline void big_sub_mag(bigint<N>& r, const bigint<N>& a, const bigint<N>& b) noexcept {
+  std::int64_t borrow = 0;
+  for (int i = 0; i < a.n; ++i) {
+    std::int64_t d = std::int64_t(a.w[i]) - (i < b.n ? std::int64_t(b.w[i]) : 0) - borrow;
+    borrow = d < 0;
+    r.w[i] = static_cast<std::uint32_t>(d + (borrow << 32));
+  }
+  r.n = a.n;
+  r.s = 1;
+  big_trim(r);
+}
+/// r = a + b·sb (sb = ±1), signed (r may alias neither).
+template <int N>
+inline void big_add(bigint<N>& r, const bigint<N>& a, const bigint<N>& b, int sb) noexcept {
+  const int bs = b.s * sb;
+  if (b.s == 0) {
+    big_copy(r, a);
+  } else if (a.s == 0) {
+    big_copy(r, b);
+    r.s = bs;
+  } else if (a.s == bs) {
+    big_add_mag(r, a, b);
+    r.s = a.s;
+  } else {
+    const int c = big_cmp_mag(a, b);
+    if (c == 0) {
+      r.n = 0;
+      r.s = 0;
+    } else if (c > 0) {
+      big_sub_mag(r, a, b);
+      r.s = a.s;
+    } else {
+      big_sub_mag(r, b, a);
+      r.s = bs;
+    }
+  }
+}
+/// r = a · b (r may alias neither).
+template <int N>
+inline void big_mul(bigint<N>& r, const bigint<N>& a, const bigint<N>& b) noexcept {
+  if (a.s == 0 || b.s == 0) {
+    r.n = 0;
+    r.s = 0;
+    return;
+  }
+  const int n = a.n + b.n;
+  for (int i = 0; i < n; ++i) r.w[i] = 0;
+  for (int i = 0; i < a.n; ++i) {
+    std::uint64_t carry = 0;
+    const std::uint64_t ai = a.w[i];
+    for (int j = 0; j < b.n; ++j) {
+      carry += ai * b.w[j] + r.w[i + j];
+      r.w[i + j] = static_cast<std::uint32_t>(carry);
+      carry >>= 32;
+    }
+    r.w[i + b.n] = static_cast<std::uint32_t>(carry);
+  }
+  r.n = n;
+  r.s = a.s * b.s;
+  big_trim(r);
+}
+/// r = a · 2^k, k ≥ 0 (r may alias a).
+template <int N>
+inline void big_shl(bigint<N>& r, const bigint<N>& a, int k) noexcept {
+  if (a.s == 0) {
+    r.n = 0;
+    r.s = 0;
+    return;
+  }
+  const int limbs = k / 32, bits = k % 32;
+  const int n = a.n;
+  const int s = a.s;
+  r.w[n + limbs] = 0;
+  for (int i = n - 1; i >= 0; --i) {
+    const std::uint32_t x = a.w[i];
+    if (bits) {
+      r.w[i + limbs + 1] |= x >> (32 - bits);
+      r.w[i + limbs] = x << bits;
+    } else {
+      r.w[i + limbs] = x;
+    }
+  }
+  for (int i = 0; i < limbs; ++i) r.w[i] = 0;
+  r.n = n + limbs + 1;
+  r.s = s;
+  big_trim(r);
+}
+template <int N>
+inline int big_bitlen(const bigint<N>& a) noexcept {
+  if (a.n == 0) return 0;
+  int b = 0;
+  for (std::uint32_t top = a.w[a.n - 1]; top; top >>= 1) ++b;
+  return 32 * (a.n - 1) + b;
+}
+
+/// m · 2^e, exactly.
+template <int N>
+struct dyadic {
+  bigint<N> m;
+  int e;
+};
+
+template <int N, class T>
+inline void dy_set(dyadic<N>& r, T x) noexcept {
+  int ex = 0;
+  const T f = std::frexp(x, &ex);  // x = f · 2^ex, 0.5 ≤ |f| < 1 (finite x)
+  constexpr int p = std::numeric_limits<T>::digits;
+  std::uint64_t m = static_cast<std::uint64_t>(std::fabs(std::ldexp(f, p)));
+  int e = ex - p;
+  while (m != 0 && (m & 1u) == 0) {
+    m >>= 1;
+    ++e;
+  }
+  big_set_u64(r.m, m);
+  r.m.s = m == 0 ? 0 : (x < T(0) ? -1 : 1);
+  r.e = m == 0 ? 0 : e;
+}
+/// r = a + sb·b (r may alias neither).
+template <int N>
+inline void dy_add(dyadic<N>& r, const dyadic<N>& a, const dyadic<N>& b, int sb) noexcept {
+  if (b.m.s == 0) {
+    big_copy(r.m, a.m);
+    r.e = a.e;
+    return;
+  }
+  if (a.m.s == 0) {
+    big_copy(r.m, b.m);
+    r.m.s *= sb;
+    r.e = b.e;
+    return;
+  }
+  if (a.e == b.e) {
+    big_add(r.m, a.m, b.m, sb);
+    r.e = a.e;
+  } else if (a.e > b.e) {
+    bigint<N> t;
+    big_shl(t, a.m, a.e - b.e);
+    big_add(r.m, t, b.m, sb);
+    r.e = b.e;
+  } else {
+    bigint<N> t;
+    big_shl(t, b.m, b.e - a.e);
+    big_add(r.m, a.m, t, sb);
+    r.e = a.e;
+  }
+}
+template <int N>
+inline void dy_mul(dyadic<N>& r, const dyadic<N>& a, const dyadic<N>& b) noexcept {
+  big_mul(r.m, a.m, b.m);
+  r.e = a.e + b.e;
+}
+template <int N>
+inline int dy_sign(const dyadic<N>& a) noexcept {
+  return a.m.s;
+}
+
+template <int N>
+struct dvec {
+  dyadic<N> x, y, z;
+};
+template <int N, class T>
+inline void dv_set(dvec<N>& r, const vec3<T>& a) noexcept {
+  dy_set(r.x, a.x);
+  dy_set(r.y, a.y);
+  dy_set(r.z, a.z);
+}
+template <int N>
+inline void dv_sub(dvec<N>& r, const dvec<N>& a, const dvec<N>& b) noexcept {
+  dy_add(r.x, a.x, b.x, -1);
+  dy_add(r.y, a.y, b.y, -1);
+  dy_add(r.z, a.z, b.z, -1);
+}
+/// r = a·b − c·d
+template <int N>
+inline void dy_cross_term(dyadic<N>& r, const dyadic<N>& a, const dyadic<N>& b,
+                          const dyadic<N>& c, const dyadic<N>& d) noexcept {
+  dyadic<N> p, q;
+  dy_mul(p, a, b);
+  dy_mul(q, c, d);
+  dy_add(r, p, q, -1);
+}
+template <int N>
+inline void dv_cross(dvec<N>& r, const dvec<N>& a, const dvec<N>& b) noexcept {
+  dy_cross_term(r.x, a.y, b.z, a.z, b.y);
+  dy_cross_term(r.y, a.z, b.x, a.x, b.z);
+  dy_cross_term(r.z, a.x, b.y, a.y, b.x);
+}
+template <int N>
+inline void dv_dot(dyadic<N>& r, const dvec<N>& a, const dvec<N>& b) noexcept {
+  dyadic<N> p, q, s;
+  dy_mul(p, a.x, b.x);
+  dy_mul(q, a.y, b.y);
+  dy_add(s, p, q, 1);
+  dy_mul(p, a.z, b.z);
+  dy_add(r, s, p, 1);
+}
+
+/// The exact quotient num/den (den ≠ 0) rounded to T, to nearest with ties to even, with
+/// gradual underflow and overflow to ±inf: the long division produces p + 2 or p + 3 quotient
+/// bits and a sticky bit, then one rounding at the position the result's exponent dictates.
+template <class T, int N>
+inline T dy_round_quotient(const dyadic<N>& num, const dyadic<N>& den) noexcept {
+  if (num.m.s == 0) return T(0);
+  constexpr int p = std::numeric_limits<T>::digits;
+  constexpr int emin = std::numeric_limits<T>::min_exponent - 1;  // exponent of min normal
+  bigint<N> A, B;
+  big_copy(A, num.m);
+  big_copy(B, den.m);
+  A.s = 1;
+  B.s = 1;
+  const int sh = p + 2 - big_bitlen(A) + big_bitlen(B);  // A·2^sh / B has p+2 or p+3 bits
+  if (sh >= 0) {
+    big_shl(A, A, sh);
+  } else {
+    big_shl(B, B, -sh);
+  }
+  // Schoolbook binary long division: q = floor(A / B) < 2^(p+3).
+  std::uint64_t q = 0;
+  bigint<N> Bk, R;
+  for (int i = p + 2; i >= 0; --i) {
+    big_shl(Bk, B, i);
+    if (big_cmp_mag(A, Bk) >= 0) {
+      big_sub_mag(R, A, Bk);
+      big_copy(A, R);
+      q |= std::uint64_t(1) << i;
+    }
+  }
+  const bool sticky = A.n != 0;
+  const int E = num.e - den.e - sh;  // value = (q + frac) · 2^E
+  int L = 0;
+  for (std::uint64_t x = q; x; x >>= 1) ++L;
+  const int x = L - 1 + E;  // exponent of the leading bit
+  const int d = (x >= emin ? x : emin) - (p - 1) - E;  // quotient bits to drop, ≥ 2
+  const T sign = (num.m.s * den.m.s) < 0 ? T(-1) : T(1);
+  if (d > L) return sign * T(0);  // below half the smallest subnormal
+  std::uint64_t kept = q >> d;
+  const bool half = (q >> (d - 1)) & 1u;
+  const bool rest = sticky || (q & ((std::uint64_t(1) << (d - 1)) - 1)) != 0;
+  if (half && (rest || (kept & 1u))) ++kept;
+  return sign * std::ldexp(static_cast<T>(kept), E + d);
+}
+
+/// Limbs for exact evaluation of polynomials of degree ≤ 4 in T's finite values (the alignment
+/// span of a degree-k product is < k·(emax − emin_subnormal + 2) bits; proofs/06-exact.md).
+template <class T>
+inline constexpr int exact_limbs =
+    (4 * (std::numeric_limits<T>::max_exponent - std::numeric_limits<T>::min_exponent +
+          std::numeric_limits<T>::digits + 2) + 64) / 32 + 4;
+
+/// The tie-break of edges::unique: the sign of an edge function E(a, b) = D·((a−S)×(b−S)) that
+/// is exactly 0 becomes the sign it takes when S moves by (ε, ε², ε³), i.e. the first non-zero
+/// component of (a − b) × D. Antisymmetric in (a, b), so the two triangles that share an edge
+/// see opposite signs; never 0 when det ≠ 0 (proofs/06-exact.md § unique).
+template <int N>
+inline int dy_tie_sign(const dvec<N>& a, const dvec<N>& b, const dvec<N>& D) noexcept {
+  dvec<N> ab, c;
+  dv_sub(ab, a, b);
+  dv_cross(c, ab, D);
+  if (dy_sign(c.x)) return dy_sign(c.x);
+  if (dy_sign(c.y)) return dy_sign(c.y);
+  return dy_sign(c.z);
+}
+
+template <class T>
+inline bool all_finite(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1,
+                       const vec3<T>& v2) noexcept {
+  const T probe = (nonfinite_probe(r.origin) + nonfinite_probe(r.dir)) +
+                  (nonfinite_probe(v0) + nonfinite_probe(v1)) + nonfinite_probe(v2);
+  return probe == T(0);
+}
+
+/// The exact decision and correctly rounded outputs, entirely in dyadic arithmetic. Returns
+/// a miss for non-finite input, NaN bounds, an empty interval, and a t that rounds to ±inf.
+template <class O, class T>
+#if defined(__GNUC__)
+__attribute__((noinline, cold))
+#endif
+hit<T> exact_slow(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1,
+                  const vec3<T>& v2) noexcept {
+  constexpr T inf = std::numeric_limits<T>::infinity();
+  const hit<T> miss{false, T(0), T(0), T(0)};
+#ifdef RTRI_FALLBACK_COUNTER
+  ++RTRI_FALLBACK_COUNTER;  // instrumentation for tests and benchmarks: an lvalue they define
+#endif
+  if (!all_finite(r, v0, v1, v2)) return miss;
+  if (!(r.tmin <= r.tmax) || r.tmin == inf || r.tmax == -inf) return miss;  // NaN or empty
+  constexpr int N = exact_limbs<T>;
+  dvec<N> S, D, a, b, c, e0, e1, bb, P, Q;
+  dv_set(S, r.origin);
+  dv_set(D, r.dir);
+  dv_set(a, v0);
+  dv_set(b, v1);
+  dv_set(c, v2);
+  dv_sub(e0, b, a);
+  dv_sub(e1, c, a);
+  dv_sub(bb, S, a);
+  dv_cross(P, D, e1);
+  dyadic<N> det, nu, nv, nt, tmp, nw;
+  dv_dot(det, e0, P);
+  const int sd = dy_sign(det);
+  if (sd == 0) return miss;  // parallel, in the plane, zero area, or D = 0
+  if constexpr (O::cull == cull::back) {
+    if (sd < 0) return miss;
+  } else if constexpr (O::cull == cull::front) {
+    if (sd > 0) return miss;
+  }
+  dv_dot(nu, bb, P);
+  dv_cross(Q, bb, e0);
+  dv_dot(nv, D, Q);
+  dy_add(tmp, det, nu, -1);
+  dy_add(nw, tmp, nv, -1);
+  // Edge tests, relative to the sign of det: nu = E(v0, v2), nv = E(v1, v0), nw = E(v2, v1).
+  int su = dy_sign(nu) * sd, sv = dy_sign(nv) * sd, sw = dy_sign(nw) * sd;
+  if constexpr (O::edges == edges::unique) {
+    if (su == 0) su = dy_tie_sign(a, c, D) * sd;
+    if (sv == 0) sv = dy_tie_sign(b, a, D) * sd;
+    if (sw == 0) sw = dy_tie_sign(c, b, D) * sd;
+    if (su <= 0 || sv <= 0 || sw <= 0) return miss;
+  } else {
+    if (su < 0 || sv < 0 || sw < 0) return miss;
+  }
+  // The closed interval: (nt − tmin·det)·sign(det) ≥ 0 and (tmax·det − nt)·sign(det) ≥ 0.
+  dv_dot(nt, e1, Q);
+  dyadic<N> bound, g;
+  if (r.tmin != -inf) {
+    dy_set(bound, r.tmin);
+    dy_mul(tmp, bound, det);
+    dy_add(g, nt, tmp, -1);
+    if (dy_sign(g) * sd < 0) return miss;
+  }
+  if (r.tmax != inf) {
+    dy_set(bound, r.tmax);
+    dy_mul(tmp, bound, det);
+    dy_add(g, tmp, nt, -1);
+    if (dy_sign(g) * sd < 0) return miss;
+  }
+  const T t = dy_round_quotient<T>(nt, det);
+  if (!(std::fabs(t) <= std::numeric_limits<T>::max())) return miss;  // t beyond T's range
+  hit<T> h{true, t, T(0), T(0)};
+  if constexpr (O::barycentrics) {
+    h.u = dy_round_quotient<T>(nu, det);
+    h.v = dy_round_quotient<T>(nv, det);
+  }
+  return h;
+}
+
+template <class T>
+inline double maxabs(const vec3<T>& a) noexcept {
+  const double x = std::fabs(double(a.x)), y = std::fabs(double(a.y)), z = std::fabs(double(a.z));
+  const double m = x > y ? x : y;
+  return m > z ? m : z;
+}
+
+/// Exact mode. The filter evaluates the worked example's solve in double; for float input
+/// every rounding there obeys the standard model (no underflow, no overflow: proofs/06-exact.md),
+/// so |fl(x) − x| ≤ bound certifies sign(fl(x)) = sign(x) whenever |fl(x)| > bound.
+template <class O, class T>
+hit<T> exact_kernel(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1,
+                    const vec3<T>& v2) noexcept {
+  using W = double;
+  constexpr W inf = std::numeric_limits<W>::infinity();
+  const vec3<W> S{W(r.origin.x), W(r.origin.y), W(r.origin.z)};
+  const vec3<W> D{W(r.dir.x), W(r.dir.y), W(r.dir.z)};
+  const vec3<W> a{W(v0.x), W(v0.y), W(v0.z)};
+  const vec3<W> e0{W(v1.x) - a.x, W(v1.y) - a.y, W(v1.z) - a.z};
+  const vec3<W> e1{W(v2.x) - a.x, W(v2.y) - a.y, W(v2.z) - a.z};
+  const terms<W> k = solve(S, D, a, e0, e1);
+  const W nw = (k.det - k.nu) - k.nv;
+
+  // Interval: NaN or empty is a miss; ±inf ends are no constraint.
+  const W tmin = W(r.tmin), tmax = W(r.tmax);
+  const bool interval_ok = (tmin <= tmax) & (tmin < inf) & (tmax > -inf);
+  const bool lower = tmin > -inf, upper = tmax < inf;
+  const W lo_t = lower ? tmin : W(0), hi_t = upper ? tmax : W(0);
+  const W gmin = k.nt - lo_t * k.det;
+  const W gmax = hi_t * k.det - k.nt;
+
+  // Error bounds from the max-norms of the four vectors (proofs/06-exact.md § filter).
+  const W mD = maxabs(D), m0 = maxabs(e0), m1 = maxabs(e1), mb = maxabs(k.b);
+  const W p1 = mD * m1, p2 = mb * m0;
+  const W Md = m0 * p1, Mu = mb * p1, Mv = mD * p2, Mt = m1 * p2;
+  W tiny = W(0);
+  if constexpr (std::is_same_v<T, double>) {
+    // Underflow in a product adds at most 2^-1075 each; see the proof for the factor.
+    tiny = 0x1p-1067 * (((mD + m0) + (m1 + mb)) + W(1));
+  }
+  const W Bd = bounds::exact_filter * Md + tiny;
+  const W Bu = bounds::exact_filter * Mu + tiny;
+  const W Bv = bounds::exact_filter * Mv + tiny;
+  const W Bw = bounds::exact_filter_sum * ((Md + Mu) + Mv) + tiny;
+  const W Bgmin = bounds::exact_filter_sum * (Mt + std::fabs(lo_t) * Md) + tiny;
+  const W Bgmax = bounds::exact_filter_sum * (Mt + std::fabs(hi_t) * Md) + tiny;
+
+  // A sign is certified when |x| > bound and x is finite (an overflowed x is not).
+  auto cert = [](W x, W B) -> bool {
+    return (std::fabs(x) > B) & (std::fabs(x) <= std::numeric_limits<W>::max());
+  };
+  const bool cd = cert(k.det, Bd);
+  const bool pos = k.det > W(0);
+  auto agrees = [pos](W x) -> bool { return (x > W(0)) == pos; };
+  bool side = true;
+  if constexpr (O::cull == cull::back) side = pos;
+  if constexpr (O::cull == cull::front) side = !pos;
+  const bool cu = cert(k.nu, Bu), cv = cert(k.nv, Bv), cw = cert(nw, Bw);
+  const bool cmin = (!lower) | cert(gmin, Bgmin), cmax = (!upper) | cert(gmax, Bgmax);
+  const bool ou = agrees(k.nu), ov = agrees(k.nv), ow = agrees(nw);
+  const bool omin = (!lower) | agrees(gmin), omax = (!upper) | agrees(gmax);
+  // A miss is certain when the interval is bad, or det is certified and some certified sign
+  // (or the culling side) is wrong.
+  const bool certain_miss =
+      (!interval_ok) | (cd & ((!side) | (cu & !ou) | (cv & !ov) | (cw & !ow) | (cmin & !omin) |
+                              (cmax & !omax)));
+  if (certain_miss) return hit<T>{false, T(0), T(0), T(0)};
+  if (!(cd & cu & cv & cw & cmin & cmax)) return exact_slow<O>(r, v0, v1, v2);
+
+  // Certified hit. Outputs: float results are certified correctly rounded when both ends of
+  // the error interval [q − E, q + E] round to the same float (proofs/06-exact.md § outputs);
+  // double results come from the exact path.
+  if constexpr (std::is_same_v<T, float>) {
+    const W inv = W(1) / k.det;
+    const W ainv = std::fabs(inv);
+    constexpr W u2 = 0x1p-51;  // 4·2^-53
+    const bool det_well = Bd * ainv <= 0x1p-10;
+    auto rounded = [&](W n, W Bn, float& out) {
+      const W q = n * inv;
+      const W E = (Bn + std::fabs(q) * Bd) * (1.01 * ainv) + u2 * std::fabs(q);
+      const float lo = static_cast<float>(q - E), hi = static_cast<float>(q + E);
+      out = lo;
+      return lo == hi;
+    };
+    float t = 0, u = 0, v = 0;
+    bool ok = det_well & rounded(k.nt, bounds::exact_filter * Mt, t);
+    if constexpr (O::barycentrics) {
+      ok = ok & rounded(k.nu, Bu, u);
+      ok = ok & rounded(k.nv, Bv, v);
+    }
+    if (ok) {
+      if (!(std::fabs(t) <= std::numeric_limits<float>::max())) {
+        return hit<T>{false, T(0), T(0), T(0)};  // t rounds to ±inf
+      }
+      return hit<T>{true, t, u, v};
+    }
+  }
+  return exact_slow<O>(r, v0, v1, v2);
+}
+
 }  // namespace detail
 
 /// Returns the edges form {v0, v1 − v0, v2 − v0} of a triangle, for static geometry: the
@@ -313,20 +848,29 @@ terms<T> terms_of(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1, const v
 }
 
 /// Returns whether the ray r meets the precomputed triangle tri, under Options, and on a hit
-/// the ray parameter t and the weights u (of v1) and v (of v2).
+/// the ray parameter t and the weights u (of v1) and v (of v2). Fast mode only: the robust
+/// modes decide on the vertices themselves, which the rounded edges no longer determine.
 template <class Options = defaults, class T>
 hit<T> intersect(const ray<T>& r, const triangle<T>& tri) noexcept {
   static_assert(std::is_floating_point_v<T>, "rtri: T is float or double");
   detail::check_options<Options>();
+  static_assert(Options::mode == mode::fast,
+                "rtri: the precomputed triangle form is for mode::fast; pass the vertices");
   return detail::fast_kernel<Options>(r, tri.v0, tri.e0, tri.e1);
 }
 
 /// Returns whether the ray r meets the triangle (v0, v1, v2), under Options, and on a hit the
-/// ray parameter t and the weights u (of v1) and v (of v2). Bitwise the same as
+/// ray parameter t and the weights u (of v1) and v (of v2). In fast mode bitwise the same as
 /// intersect(r, precompute(v0, v1, v2)).
 template <class Options = defaults, class T>
 hit<T> intersect(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1, const vec3<T>& v2) noexcept {
-  return intersect<Options>(r, precompute(v0, v1, v2));
+  static_assert(std::is_floating_point_v<T>, "rtri: T is float or double");
+  detail::check_options<Options>();
+  if constexpr (Options::mode == mode::exact) {
+    return detail::exact_kernel<Options>(r, v0, v1, v2);
+  } else {
+    return detail::fast_kernel<Options>(r, v0, detail::sub(v1, v0), detail::sub(v2, v0));
+  }
 }
 
 }  // namespace rtri

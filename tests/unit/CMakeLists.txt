@@ -3,6 +3,11 @@ target_include_directories(fast_mode_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..
 target_link_libraries(fast_mode_test PRIVATE rtri::rtri rtri_warnings GTest::gtest_main)
 gtest_discover_tests(fast_mode_test TEST_PREFIX unit.)
 
+add_executable(exact_mode_test exact_mode_test.cpp)
+target_include_directories(exact_mode_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+target_link_libraries(exact_mode_test PRIVATE rtri::rtri rtri_warnings GTest::gtest_main)
+gtest_discover_tests(exact_mode_test TEST_PREFIX unit.)
+
 # Compile-time contracts: each of these translation units must be refused by the compiler with
 # the header's own message (a refusal for any other reason does not match the expression).
 set(_rtri_cc ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -I${PROJECT_SOURCE_DIR}/src)
@@ -20,9 +25,9 @@ add_test(NAME compile.fast_math_opt_in_compiles
 add_test(NAME compile.plain_build_compiles
   COMMAND ${_rtri_cc} -Wall -Wextra -Wpedantic -Werror ${CMAKE_CURRENT_SOURCE_DIR}/compile/include_only.cpp)
 add_test(NAME compile.unimplemented_mode_is_refused
-  COMMAND ${_rtri_cc} ${CMAKE_CURRENT_SOURCE_DIR}/compile/select_exact.cpp)
+  COMMAND ${_rtri_cc} ${CMAKE_CURRENT_SOURCE_DIR}/compile/select_watertight.cpp)
 set_tests_properties(compile.unimplemented_mode_is_refused PROPERTIES
-  PASS_REGULAR_EXPRESSION "mode::watertight and mode::exact are not implemented yet")
+  PASS_REGULAR_EXPRESSION "mode::watertight is not implemented yet")
 add_test(NAME compile.options_must_derive_from_defaults
   COMMAND ${_rtri_cc} ${CMAKE_CURRENT_SOURCE_DIR}/compile/not_derived.cpp)
 set_tests_properties(compile.options_must_derive_from_defaults PROPERTIES

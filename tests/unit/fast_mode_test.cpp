@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "rtri.hpp"
@@ -46,7 +47,13 @@ void expect_vec(const V<T>& got, T x, T y, T z) {
 template <class T>
 class FastMode : public ::testing::Test {};
 using Precisions = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(FastMode, Precisions);
+struct PrecisionName {
+  template <class T>
+  static std::string GetName(int) {
+    return sizeof(T) == sizeof(float) ? "float" : "double";
+  }
+};
+TYPED_TEST_SUITE(FastMode, Precisions, PrecisionName);
 
 // ---- The worked example --------------------------------------------------------------------
 

@@ -1,0 +1,385 @@
+// Unit tests of exact mode and edges::unique: exact decisions on boundary cases, correctly
+// rounded outputs, the filter and the exact path agree, and each crossing of a closed mesh
+// counts once. The comparison with the oracle on generated families is in tests/property/.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "rtri.hpp"
+#include "show.hpp"
+
+namespace {
+
+using rtri_test::show;
+using rtri_test::show_case;
+
+template <class T>
+using V = rtri::vec3<T>;
+
+struct exact : rtri::defaults {
+  static constexpr rtri::mode mode = rtri::mode::exact;
+};
+struct exact_unique : exact {
+  static constexpr rtri::edges edges = rtri::edges::unique;
+};
+struct exact_back : exact {
+  static constexpr rtri::cull cull = rtri::cull::back;
+};
+struct exact_front : exact {
+  static constexpr rtri::cull cull = rtri::cull::front;
+};
+struct exact_no_bary : exact {
+  static constexpr bool barycentrics = false;
+};
+
+template <class T>
+class ExactMode : public ::testing::Test {};
+using Precisions = ::testing::Types<float, double>;
+struct PrecisionName {
+  template <class T>
+  static std::string GetName(int) {
+    return sizeof(T) == sizeof(float) ? "float" : "double";
+  }
+};
+TYPED_TEST_SUITE(ExactMode, Precisions, PrecisionName);
+
+// The fast filter and the exact path must give bitwise the same answer.
+template <class O, class T>
+rtri::hit<T> both(const rtri::ray<T>& r, const V<T>& a, const V<T>& b, const V<T>& c) {
+  const rtri::hit<T> h = rtri::intersect<O>(r, a, b, c);
+  const rtri::hit<T> s = rtri::detail::exact_slow<O>(r, a, b, c);
+  EXPECT_EQ(h.hit, s.hit) << show_case(r, a, b, c);
+  EXPECT_EQ(h.t, s.t) << show_case(r, a, b, c);
+  EXPECT_EQ(h.u, s.u) << show_case(r, a, b, c);
+  EXPECT_EQ(h.v, s.v) << show_case(r, a, b, c);
+  return h;
+}
+
+TYPED_TEST(ExactMode, WorkedExampleIsCorrectlyRounded) {
+  using T = TypeParam;
+  const rtri::ray<T> r{{2, 1, 1}, {2, 1, 0}};
+  const auto h = both<exact>(r, V<T>{5, -2, 3}, V<T>{4, 4, 2}, V<T>{6, 0, -2});
+  ASSERT_TRUE(h.hit);
+  // IEEE division of exact integers is the correctly rounded quotient.
+  EXPECT_EQ(h.u, T(39) / T(62)) << show(h);
+  EXPECT_EQ(h.v, T(17) / T(62)) << show(h);
+  EXPECT_EQ(h.t, T(41) / T(31)) << show(h);
+}
+
+TYPED_TEST(ExactMode, PointsOneUlpOutsideTheEdgeAreMisses) {
+  using T = TypeParam;
+  // Fast mode may round these onto the edge; exact mode may not.
+  const V<T> a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0};
+  const T y = std::nextafter(T(0.5), T(1));
+  const rtri::ray<T> r{{T(0.5), y, 1}, {0, 0, -1}};
+  EXPECT_FALSE(both<exact>(r, a, b, c).hit);
+  const rtri::ray<T> on{{T(0.5), T(0.5), 1}, {0, 0, -1}};
+  EXPECT_TRUE(both<exact>(on, a, b, c).hit);
+  const T neg = -std::numeric_limits<T>::denorm_min();
+  const rtri::ray<T> below{{T(0.5), neg, 1}, {0, 0, -1}};
+  EXPECT_FALSE(both<exact>(below, a, b, c).hit);
+}
+
+TYPED_TEST(ExactMode, VerticesAndEdgesOfTheClosedTriangleAreHits) {
+  using T = TypeParam;
+  const V<T> a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0};
+  for (auto [x, y] : std::vector<std::pair<T, T>>{
+           {0, 0}, {1, 0}, {0, 1}, {T(0.5), 0}, {0, T(0.5)}, {T(0.5), T(0.5)}, {T(0.25), T(0.75)}}) {
+    const rtri::ray<T> r{{x, y, 1}, {0, 0, -1}};
+    const auto h = both<exact>(r, a, b, c);
+    EXPECT_TRUE(h.hit) << show(x) << " " << show(y);
+    EXPECT_EQ(h.u, x);
+    EXPECT_EQ(h.v, y);
+  }
+}
+
+TYPED_TEST(ExactMode, TheIntervalIsClosedAndExact) {
+  using T = TypeParam;
+  // t = 1/3 is not a float: tmax = round(1/3) is either just above or just below it.
+  const V<T> a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0};
+  rtri::ray<T> r{{T(0.25), T(0.25), 1}, {0, 0, -3}};
+  const T third = T(1) / T(3);
+  const bool rounded_up = std::fma(double(third), 3.0, -1.0) > 0;  // sign of 3·third − 1, exactly
+  r.tmax = third;
+  EXPECT_EQ(both<exact>(r, a, b, c).hit, rounded_up) << show(third);
+  r.tmax = std::nextafter(third, T(1));
+  EXPECT_TRUE(both<exact>(r, a, b, c).hit);
+  r.tmax = std::nextafter(third, T(0));
+  EXPECT_FALSE(both<exact>(r, a, b, c).hit);
+  r.tmax = std::numeric_limits<T>::infinity();
+  r.tmin = third;
+  EXPECT_EQ(both<exact>(r, a, b, c).hit, !rounded_up);
+  // t = 1 exactly on both ends.
+  rtri::ray<T> one{{T(0.25), T(0.25), 1}, {0, 0, -1}, 1, 1};
+  EXPECT_TRUE(both<exact>(one, a, b, c).hit);
+}
+
+TYPED_TEST(ExactMode, CullingFollowsTheExactSignOfDet) {
+  using T = TypeParam;
+  const V<T> a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0};
+  const rtri::ray<T> down{{T(0.25), T(0.25), 1}, {0, 0, -1}};  // against the normal +z
+  EXPECT_TRUE(both<exact_back>(down, a, b, c).hit);
+  EXPECT_FALSE(both<exact_back>(down, a, c, b).hit);
+  EXPECT_FALSE(both<exact_front>(down, a, b, c).hit);
+  EXPECT_TRUE(both<exact_front>(down, a, c, b).hit);
+  // A grazing ray whose det is a single tiny product: still culled on its exact side.
+  const T tiny = std::numeric_limits<T>::denorm_min();
+  const rtri::ray<T> graze{{T(0.25), T(0.25), tiny}, {T(0.25), 0, -tiny}};
+  const auto h = both<exact_back>(graze, a, b, c);
+  EXPECT_GT(rtri::terms_of(graze, a, b, c).det, T(0));
+  EXPECT_TRUE(h.hit) << show(h);
+  EXPECT_FALSE(both<exact_front>(graze, a, b, c).hit);
+}
+
+TYPED_TEST(ExactMode, DegenerateInputIsAMiss) {
+  using T = TypeParam;
+  const V<T> a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0};
+  const rtri::ray<T> r{{T(0.25), T(0.25), 1}, {0, 0, -1}};
+  EXPECT_FALSE(both<exact>(r, a, a, c).hit);
+  EXPECT_FALSE(both<exact>(r, a, b, b).hit);
+  const V<T> mid{T(0.5), 0, 0};
+  EXPECT_FALSE(both<exact>(r, a, b, mid).hit) << "collinear";
+  const rtri::ray<T> zero{{T(0.25), T(0.25), 1}, {0, 0, 0}};
+  EXPECT_FALSE(both<exact>(zero, a, b, c).hit);
+  const rtri::ray<T> in_plane{{-1, T(0.25), 0}, {1, 0, 0}};
+  EXPECT_FALSE(both<exact>(in_plane, a, b, c).hit);
+}
+
+TYPED_TEST(ExactMode, NonFiniteInputIsAMissInEverySlot) {
+  using T = TypeParam;
+  const T specials[] = {std::numeric_limits<T>::quiet_NaN(), std::numeric_limits<T>::infinity(),
+                        -std::numeric_limits<T>::infinity()};
+  for (int i = 0; i < 17; ++i) {
+    for (T s : specials) {
+      rtri::ray<T> r{{2, 1, 1}, {2, 1, 0}};
+      V<T> v[3] = {{5, -2, 3}, {4, 4, 2}, {6, 0, -2}};
+      T* slots[] = {&r.origin.x, &r.origin.y, &r.origin.z, &r.dir.x, &r.dir.y, &r.dir.z,
+                    &v[0].x,     &v[0].y,     &v[0].z,     &v[1].x,  &v[1].y,  &v[1].z,
+                    &v[2].x,     &v[2].y,     &v[2].z,     &r.tmin,  &r.tmax};
+      if (i == 16 && s == std::numeric_limits<T>::infinity()) continue;  // tmax = +inf is valid
+      if (i == 15 && s == -std::numeric_limits<T>::infinity()) continue;  // tmin = -inf is valid
+      *slots[i] = s;
+      EXPECT_FALSE(both<exact>(r, v[0], v[1], v[2]).hit) << "slot " << i << " " << show(s);
+      EXPECT_FALSE(both<exact_unique>(r, v[0], v[1], v[2]).hit) << "slot " << i;
+    }
+  }
+}
+
+TYPED_TEST(ExactMode, HugeTinyAndSubnormalScenesHitExactly) {
+  using T = TypeParam;
+  // The unit scene scaled by 2^k: u, v, t are exactly those of the unit scene.
+  const int kmax = std::numeric_limits<T>::max_exponent - 4;
+  const int kmin = std::numeric_limits<T>::min_exponent - std::numeric_limits<T>::digits + 4;
+  for (int k : {kmin, kmin / 2, -30, 0, 30, kmax / 2, kmax}) {
+    auto s = [k](T x) { return std::ldexp(x, k); };
+    const V<T> a{s(0), s(0), s(0)}, b{s(4), s(0), s(0)}, c{s(0), s(4), s(0)};
+    const rtri::ray<T> r{{s(1), s(2), s(4)}, {0, 0, s(-2)}};
+    const auto h = both<exact>(r, a, b, c);
+    EXPECT_TRUE(h.hit) << "k = " << k;
+    EXPECT_EQ(h.t, T(2)) << "k = " << k << " " << show(h);
+    EXPECT_EQ(h.u, T(0.25)) << "k = " << k;
+    EXPECT_EQ(h.v, T(0.5)) << "k = " << k;
+  }
+}
+
+TYPED_TEST(ExactMode, ATBeyondTheTypesRangeIsAMiss) {
+  using T = TypeParam;
+  // t = 2^(emax) · 3 / 2 overflows T; with tmax = +inf it would be an infinite hit.
+  const V<T> a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0};
+  const T big = std::numeric_limits<T>::max();
+  const T small = std::ldexp(T(1), -4);
+  const rtri::ray<T> r{{T(0.25), T(0.25), big}, {0, 0, -small}};
+  const auto h = both<exact>(r, a, b, c);
+  EXPECT_FALSE(h.hit) << show(h);
+}
+
+TYPED_TEST(ExactMode, BarycentricsOffKeepsTheDecisionAndT) {
+  using T = TypeParam;
+  std::mt19937 g(7);
+  std::uniform_real_distribution<double> U(-1, 1);
+  for (int i = 0; i < 200; ++i) {
+    const V<T> a{T(U(g)), T(U(g)), T(U(g))}, b{T(U(g)), T(U(g)), T(U(g))}, c{T(U(g)), T(U(g)), T(U(g))};
+    const rtri::ray<T> r{{T(2 * U(g)), T(2 * U(g)), T(2 * U(g))}, {T(U(g)), T(U(g)), T(U(g))}};
+    const auto full = both<exact>(r, a, b, c);
+    const auto lean = both<exact_no_bary>(r, a, b, c);
+    EXPECT_EQ(full.hit, lean.hit);
+    EXPECT_EQ(full.t, lean.t);
+    EXPECT_EQ(lean.u, T(0));
+  }
+}
+
+TYPED_TEST(ExactMode, FilterAndExactPathAgreeOnRandomAndGridCases) {
+  using T = TypeParam;
+  std::mt19937 g(11);
+  std::uniform_real_distribution<double> U(-1, 1);
+  std::uniform_int_distribution<int> I(-3, 3);
+  int hits = 0;
+  for (int i = 0; i < 3000; ++i) {
+    V<T> v[3];
+    rtri::ray<T> r;
+    if (i % 2) {
+      for (auto& x : v) x = {T(U(g)), T(U(g)), T(U(g))};
+      r.origin = {T(3 * U(g)), T(3 * U(g)), T(3 * U(g))};
+      r.dir = {T(-r.origin.x + U(g)), T(-r.origin.y + U(g)), T(-r.origin.z + U(g))};
+    } else {  // integer grid: rays through vertices, along edges, in planes
+      for (auto& x : v) x = {T(I(g)), T(I(g)), T(I(g))};
+      r.origin = {T(I(g)), T(I(g)), T(I(g))};
+      r.dir = {T(I(g)), T(I(g)), T(I(g))};
+    }
+    hits += both<exact>(r, v[0], v[1], v[2]).hit;
+    both<exact_unique>(r, v[0], v[1], v[2]);
+    both<exact_back>(r, v[0], v[1], v[2]);
+  }
+  EXPECT_GT(hits, 150) << "the family no longer produces enough hits to mean anything";
+}
+
+// ---- edges::unique: each crossing counts once ----------------------------------------------
+
+template <class T>
+struct mesh {
+  std::vector<V<T>> p;
+  std::vector<std::array<int, 3>> f;  // counter-clockwise seen from outside
+};
+
+// The closed surface of a set of unit voxels: squares between filled and empty cells, two
+// triangles each, wound outwards. Non-convex for the shapes below, with many coplanar faces.
+template <class T>
+mesh<T> voxels(const std::vector<std::array<int, 3>>& cells) {
+  auto filled = [&](int x, int y, int z) {
+    for (auto& c : cells)
+      if (c[0] == x && c[1] == y && c[2] == z) return true;
+    return false;
+  };
+  mesh<T> m;
+  auto quad = [&](V<T> a, V<T> b, V<T> c, V<T> d) {  // a b c d counter-clockwise
+    const int i = static_cast<int>(m.p.size());
+    m.p.insert(m.p.end(), {a, b, c, d});
+    m.f.push_back({i, i + 1, i + 2});
+    m.f.push_back({i, i + 2, i + 3});
+  };
+  for (auto& c : cells) {
+    const T x = T(c[0]), y = T(c[1]), z = T(c[2]);
+    if (!filled(c[0] + 1, c[1], c[2])) quad({x + 1, y, z}, {x + 1, y + 1, z}, {x + 1, y + 1, z + 1}, {x + 1, y, z + 1});
+    if (!filled(c[0] - 1, c[1], c[2])) quad({x, y, z}, {x, y, z + 1}, {x, y + 1, z + 1}, {x, y + 1, z});
+    if (!filled(c[0], c[1] + 1, c[2])) quad({x, y + 1, z}, {x, y + 1, z + 1}, {x + 1, y + 1, z + 1}, {x + 1, y + 1, z});
+    if (!filled(c[0], c[1] - 1, c[2])) quad({x, y, z}, {x + 1, y, z}, {x + 1, y, z + 1}, {x, y, z + 1});
+    if (!filled(c[0], c[1], c[2] + 1)) quad({x, y, z + 1}, {x + 1, y, z + 1}, {x + 1, y + 1, z + 1}, {x, y + 1, z + 1});
+    if (!filled(c[0], c[1], c[2] - 1)) quad({x, y, z}, {x, y + 1, z}, {x + 1, y + 1, z}, {x + 1, y, z});
+  }
+  return m;
+}
+
+template <class T>
+mesh<T> octahedron() {
+  mesh<T> m;
+  m.p = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  m.f = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  return m;
+}
+
+// Crossings of the ray with the mesh: the number of hits and their signed sum (det > 0 counts
+// +1: the ray enters against the outward normal).
+template <class O, class T>
+std::pair<int, int> crossings(const mesh<T>& m, const rtri::ray<T>& r) {
+  int n = 0, signed_sum = 0;
+  for (auto& f : m.f) {
+    const auto h = rtri::intersect<O>(r, m.p[f[0]], m.p[f[1]], m.p[f[2]]);
+    if (h.hit) {
+      ++n;
+      signed_sum += rtri::terms_of(r, m.p[f[0]], m.p[f[1]], m.p[f[2]]).det > 0 ? 1 : -1;
+    }
+  }
+  return {n, signed_sum};
+}
+
+TYPED_TEST(ExactMode, UniqueEdgesGiveOneHitFromInsideAConvexMesh) {
+  using T = TypeParam;
+  const mesh<T> m = octahedron<T>();
+  // From the centre towards every vertex, every edge midpoint, every face centroid, and
+  // directions on a small integer grid (through vertices and along edges' planes).
+  std::vector<V<T>> dirs;
+  for (int x = -2; x <= 2; ++x)
+    for (int y = -2; y <= 2; ++y)
+      for (int z = -2; z <= 2; ++z)
+        if (x || y || z) dirs.push_back({T(x), T(y), T(z)});
+  int closed_multi = 0;
+  for (const V<T>& origin : {V<T>{0, 0, 0}, V<T>{T(0.25), 0, 0}, V<T>{0, T(-0.125), T(0.25)}}) {
+    for (const V<T>& d : dirs) {
+      const rtri::ray<T> r{origin, d};
+      const auto [n, s] = crossings<exact_unique>(m, r);
+      EXPECT_EQ(n, 1) << show(r);
+      EXPECT_EQ(s, -1) << "leaving: the ray goes with the outward normal " << show(r);
+      closed_multi += crossings<exact>(m, r).first > 1;
+    }
+  }
+  // The closed triangle counts vertex and edge crossings several times: that is what unique fixes.
+  EXPECT_GT(closed_multi, 0);
+}
+
+TYPED_TEST(ExactMode, UniqueEdgesGiveTheRightParityOnANonConvexMesh) {
+  using T = TypeParam;
+  // An L of three voxels plus a tower: coplanar faces, reflex edges, shared vertices of many faces.
+  const mesh<T> m = voxels<T>({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 2}});
+  std::vector<V<T>> dirs;
+  for (int x = -2; x <= 2; ++x)
+    for (int y = -2; y <= 2; ++y)
+      for (int z = -2; z <= 2; ++z)
+        if (x || y || z) dirs.push_back({T(x), T(y), T(z)});
+  // Inside points: voxel centres, and points on interior planes (z = 1 between stacked voxels,
+  // from which rays run inside face planes of the neighbouring voxels).
+  const std::vector<V<T>> inside = {{T(0.5), T(0.5), T(0.5)}, {T(1.5), T(0.5), T(0.5)},
+                                    {T(0.5), T(0.5), T(1)},   {T(0.5), T(0.5), T(2.5)},
+                                    {T(1), T(0.5), T(0.5)},   {T(0.5), T(1), T(0.5)}};
+  const std::vector<V<T>> outside = {{T(1.5), T(0.5), T(1.5)}, {T(1.5), T(1.5), T(0.5)},
+                                     {T(-1), T(-1), T(-1)},    {T(1.25), T(1.25), T(1.25)},
+                                     {T(3.5), T(1.5), T(0.5)}};
+  int rays = 0;
+  for (const V<T>& o : inside)
+    for (const V<T>& d : dirs) {
+      const auto [n, s] = crossings<exact_unique>(m, rtri::ray<T>{o, d});
+      EXPECT_EQ(n % 2, 1) << "inside " << show(o) << " dir " << show(d) << " hits " << n;
+      EXPECT_EQ(s, -1) << "winding number, inside " << show(o) << " dir " << show(d);
+      ++rays;
+    }
+  for (const V<T>& o : outside)
+    for (const V<T>& d : dirs) {
+      const auto [n, s] = crossings<exact_unique>(m, rtri::ray<T>{o, d});
+      EXPECT_EQ(n % 2, 0) << "outside " << show(o) << " dir " << show(d) << " hits " << n;
+      EXPECT_EQ(s, 0) << "winding number, outside " << show(o) << " dir " << show(d);
+      ++rays;
+    }
+  EXPECT_EQ(rays, 124 * 11);
+}
+
+TYPED_TEST(ExactMode, UniqueEdgesCountASharedEdgeOnceOnPerturbedVertices) {
+  using T = TypeParam;
+  // Two triangles sharing the edge (p, q), with coordinates that are not small integers; rays
+  // aimed at points of the shared edge that are exactly representable (p + k·(q − p)/8 when
+  // q − p is exact).
+  std::mt19937 g(3);
+  std::uniform_real_distribution<double> U(-1, 1);
+  int aimed = 0;
+  for (int i = 0; i < 300; ++i) {
+    const V<T> p{T(std::ldexp(std::round(U(g) * 64), -6)), T(std::ldexp(std::round(U(g) * 64), -6)), T(0.5)};
+    const V<T> q{T(p.x + 0.75), T(p.y + 0.25), T(0.5)};
+    const V<T> a{T(p.x + 0.1 + U(g) * 0.01), T(p.y - 1), T(0.5 + U(g) * 0.3)};
+    const V<T> b{T(p.x - 0.3), T(p.y + 1), T(0.5 + U(g) * 0.3)};
+    const int k = 1 + i % 7;
+    const V<T> target{p.x + T(k) * (q.x - p.x) / 8, p.y + T(k) * (q.y - p.y) / 8, T(0.5)};
+    const rtri::ray<T> r{{T(U(g)), T(U(g)), 3}, {}};
+    rtri::ray<T> aim = r;
+    aim.dir = {target.x - r.origin.x, target.y - r.origin.y, target.z - r.origin.z};
+    // Triangles (p, q, a) and (q, p, b): consistently oriented, sharing p-q in opposite order.
+    const int n = rtri::intersect<exact_unique>(aim, p, q, a).hit + rtri::intersect<exact_unique>(aim, q, p, b).hit;
+    EXPECT_EQ(n, 1) << show(aim) << "\n p " << show(p) << " q " << show(q);
+    ++aimed;
+  }
+  EXPECT_EQ(aimed, 300);
+}
+
+}  // namespace
