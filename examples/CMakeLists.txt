@@ -1,3 +1,5 @@
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_CXX_STANDARD 17)
 add_executable(worked_example worked_example.cpp)
 target_link_libraries(worked_example PRIVATE rtri::rtri)
 if(TARGET rtri_warnings)

@@ -1,3 +1,8 @@
+# Everything here is built as ISO C++17 (no GNU extensions), warnings as errors.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
 # Warnings are errors for everything the project builds itself (not for consumers of rtri).
 add_library(rtri_warnings INTERFACE)
 target_compile_options(rtri_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
