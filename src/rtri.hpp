@@ -75,15 +75,17 @@
 //                                  (proofs/03-fast-mode.md, lemma fast_det). Invariant under
 //                                  scaling of the scene and of D; every accepted hit is on the
 //                                  right side for culling; zero-area triangles, zero directions
-//                                  and rays in the triangle's plane are always misses.
+//                                  and rays in the triangle's plane are always misses (an
+//                                  absolute term, fast_det_tiny, covers underflowing products).
 //                      No epsilon option moves the edge tests (exact comparisons of the
 //                      computed numerators) or the t test (use tmin against self-intersection).
 //    absolute_epsilon  1e-6                    the threshold of epsilon::absolute, in units of det.
 //    barycentrics      true                    false: u and v are not computed (reported as 0);
 //                                              the decision is unchanged.
-//    reject_nonfinite  true                    a NaN or ±Inf in any input coordinate is a miss.
-//                                              false: the caller promises finite inputs; a hit
-//                                              still never reports a non-finite t, u or v.
+//    reject_nonfinite  true                    a NaN or ±Inf in any input coordinate is a miss,
+//                                              by an explicit probe. false: the probe is left out;
+//                                              such input still reaches a non-finite det or u·det
+//                                              and is a miss (proofs/04-nan-inf.md § 4.4).
 //
 // ============================================================================================
 //  GUARANTEES (fast mode; proofs/ and tests/ hold the evidence)
@@ -105,17 +107,27 @@
 #ifndef RTRI_HPP
 #define RTRI_HPP
 
-#if (defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)) && \
+#if (defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__) || \
+     defined(__ASSOCIATIVE_MATH__) || defined(__RECIPROCAL_MATH__)) &&                       \
     !defined(RTRI_ALLOW_FAST_MATH)
 #error "rtri: -ffast-math/-ffinite-math-only lets the compiler remove NaN and Inf checks, \
-so rtri could report hits for NaN input. Compile rtri's callers without it, or define \
-RTRI_ALLOW_FAST_MATH to accept that NaN/Inf input is then undefined."
+so rtri could report hits for NaN input (and -fassociative-math/-freciprocal-math void the \
+proven error bounds). Compile rtri's callers without them, or define RTRI_ALLOW_FAST_MATH to \
+accept that NaN/Inf input and the bounds are then unspecified."
 #endif
 
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <type_traits>
+
+// The error bounds assume every operation rounds once to its type (no excess precision).
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD != 0 && !defined(RTRI_ALLOW_EXCESS_PRECISION)
+#error "rtri: FLT_EVAL_METHOD != 0 (excess precision, e.g. x87): the proven error bounds assume \
+float and double operations round to their own type. Use SSE2 (-mfpmath=sse) or define \
+RTRI_ALLOW_EXCESS_PRECISION to accept weaker, unproven behaviour."
+#endif
 
 namespace rtri {
 
@@ -177,6 +189,17 @@ template <>
 inline constexpr float fast_det<float> = 0x1.c01p-22f;
 template <>
 inline constexpr double fast_det<double> = 0x1.c0000000001p-51;
+
+/// fast_det_tiny: the absolute part of the same bound, for products that underflow:
+/// |fl(det) − det| ≤ fl(fast_det·fl(M)) + fast_det_tiny · (‖e0‖₁ + 2) for every finite input
+/// whose evaluation does not overflow. Twice the smallest subnormal.
+/// proofs/03-fast-mode.md § fast_det_tiny; proofs/gappa/fast_det_tiny_float.g, _double.g.
+template <class T>
+inline constexpr T fast_det_tiny = T(0);
+template <>
+inline constexpr float fast_det_tiny<float> = 0x1p-148f;
+template <>
+inline constexpr double fast_det_tiny<double> = 0x1p-1073;
 
 /// exact_filter: for exact mode's double evaluation of det, u·det, v·det, t·det from float or
 /// double input, |fl(x) − x| ≤ exact_filter · fl(M), M the product of the max-norms of the
@@ -274,8 +297,13 @@ hit<T> fast_kernel(const ray<T>& r, const vec3<T>& v0, const vec3<T>& e0,
   if constexpr (O::epsilon == epsilon::absolute) {
     thr = T(O::absolute_epsilon);
   } else if constexpr (O::epsilon == epsilon::relative) {
-    const T M = dot(abs(e0), cross_abs(abs(D), abs(e1)));
-    thr = bounds::fast_det<T> * M;
+    // The second term covers products that underflow (absolute errors up to half the smallest
+    // subnormal each, proofs/03-fast-mode.md § fast_det_tiny); it keeps the lemma true for
+    // every finite input, so zero-area triangles stay misses even in the subnormal range.
+    const vec3<T> a0 = abs(e0);
+    const T M = dot(a0, cross_abs(abs(D), abs(e1)));
+    const T s1 = (a0.x + a0.y) + a0.z;
+    thr = bounds::fast_det<T> * M + bounds::fast_det_tiny<T> * (s1 + T(2));
   }
   bool ok;
   if constexpr (O::cull == cull::back) {
@@ -852,7 +880,8 @@ terms<T> terms_of(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1, const v
 /// modes decide on the vertices themselves, which the rounded edges no longer determine.
 template <class Options = defaults, class T>
 hit<T> intersect(const ray<T>& r, const triangle<T>& tri) noexcept {
-  static_assert(std::is_floating_point_v<T>, "rtri: T is float or double");
+  static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>,
+                "rtri: T is float or double (the error bounds are proven for those two)");
   detail::check_options<Options>();
   static_assert(Options::mode == mode::fast,
                 "rtri: the precomputed triangle form is for mode::fast; pass the vertices");
@@ -864,7 +893,8 @@ hit<T> intersect(const ray<T>& r, const triangle<T>& tri) noexcept {
 /// intersect(r, precompute(v0, v1, v2)).
 template <class Options = defaults, class T>
 hit<T> intersect(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1, const vec3<T>& v2) noexcept {
-  static_assert(std::is_floating_point_v<T>, "rtri: T is float or double");
+  static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>,
+                "rtri: T is float or double (the error bounds are proven for those two)");
   detail::check_options<Options>();
   if constexpr (Options::mode == mode::exact) {
     return detail::exact_kernel<Options>(r, v0, v1, v2);

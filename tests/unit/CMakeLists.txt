@@ -19,6 +19,15 @@ add_test(NAME compile.finite_math_only_is_refused
   COMMAND ${_rtri_cc} -ffinite-math-only ${CMAKE_CURRENT_SOURCE_DIR}/compile/include_only.cpp)
 set_tests_properties(compile.finite_math_only_is_refused PROPERTIES
   PASS_REGULAR_EXPRESSION "rtri: -ffast-math/-ffinite-math-only lets the compiler remove")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")  # Clang does not define these two macros
+  add_test(NAME compile.associative_math_is_refused
+    COMMAND ${_rtri_cc} -fassociative-math -fno-signed-zeros -fno-trapping-math
+            ${CMAKE_CURRENT_SOURCE_DIR}/compile/include_only.cpp)
+  add_test(NAME compile.reciprocal_math_is_refused
+    COMMAND ${_rtri_cc} -freciprocal-math ${CMAKE_CURRENT_SOURCE_DIR}/compile/include_only.cpp)
+  set_tests_properties(compile.associative_math_is_refused compile.reciprocal_math_is_refused
+    PROPERTIES PASS_REGULAR_EXPRESSION "rtri: -ffast-math/-ffinite-math-only lets the compiler remove")
+endif()
 add_test(NAME compile.fast_math_opt_in_compiles
   COMMAND ${_rtri_cc} -ffast-math -DRTRI_ALLOW_FAST_MATH -Wall -Wextra -Wpedantic -Werror
           ${CMAKE_CURRENT_SOURCE_DIR}/compile/include_only.cpp)

@@ -421,6 +421,17 @@ TYPED_TEST(FastMode, RepeatedVerticesAreAMiss) {
   EXPECT_FALSE(rtri::intersect(w.r, w.v0, w.v1, w.v1).hit);
 }
 
+TEST(FastModeFloat, ZeroAreaTriangleWithSubnormalProductsIsAMiss) {
+  // Found by the proof of the fast_det lemma (proofs/03-fast-mode.md): an exactly degenerate
+  // triangle whose det rounds to -2^-149 while fast_det·M rounds to 0. The underflow term of
+  // the threshold (fast_det_tiny) must reject it.
+  const rtri::ray<float> r{{-0x1.bp-47f, -0x1.ap-47f, -0x1p-46f}, {-0x1.8p-49f, -0x1.cp-47f, -0x1.1p-47f}};
+  const V<float> v0{-0x1.fp-47f, -0x1.2p-47f, 0x1.4p-48f};
+  const V<float> v1{0x1.06p-44f, 0x1.488p-42f, 0x1.33p-43f};
+  const V<float> v2{-0x1.a6p-44f, -0x1.8p-42f, -0x1.4p-43f};
+  EXPECT_FALSE(rtri::intersect(r, v0, v1, v2).hit) << show_case(r, v0, v1, v2);
+}
+
 TYPED_TEST(FastMode, CollinearVerticesAreAMissUnderTheDefault) {
   using T = TypeParam;
   worked<T> w;
