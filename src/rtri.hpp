@@ -805,27 +805,33 @@ hit<T> exact_kernel(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1,
   const W Bgmin = bounds::exact_filter_sum * (Mt + std::fabs(lo_t) * Md) + tiny;
   const W Bgmax = bounds::exact_filter_sum * (Mt + std::fabs(hi_t) * Md) + tiny;
 
-  // A sign is certified when |x| > bound and x is finite (an overflowed x is not).
-  auto cert = [](W x, W B) -> bool {
-    return (std::fabs(x) > B) & (std::fabs(x) <= std::numeric_limits<W>::max());
-  };
-  const bool cd = cert(k.det, Bd);
-  const bool pos = k.det > W(0);
-  auto agrees = [pos](W x) -> bool { return (x > W(0)) == pos; };
-  bool side = true;
-  if constexpr (O::cull == cull::back) side = pos;
-  if constexpr (O::cull == cull::front) side = !pos;
-  const bool cu = cert(k.nu, Bu), cv = cert(k.nv, Bv), cw = cert(nw, Bw);
-  const bool cmin = (!lower) | cert(gmin, Bgmin), cmax = (!upper) | cert(gmax, Bgmax);
-  const bool ou = agrees(k.nu), ov = agrees(k.nv), ow = agrees(nw);
-  const bool omin = (!lower) | agrees(gmin), omax = (!upper) | agrees(gmax);
-  // A miss is certain when the interval is bad, or det is certified and some certified sign
-  // (or the culling side) is wrong.
-  const bool certain_miss =
-      (!interval_ok) | (cd & ((!side) | (cu & !ou) | (cv & !ov) | (cw & !ow) | (cmin & !omin) |
-                              (cmax & !omax)));
-  if (certain_miss) return hit<T>{false, T(0), T(0), T(0)};
-  if (!(cd & cu & cv & cw & cmin & cmax)) return exact_slow<O>(r, v0, v1, v2);
+  // Signs relative to det, by an exact negation: xs = x·sign(det). Since |fl(x) − x| ≤ B, x is
+  // certified positive when xs > B and certified negative when xs < −B; det is certified when
+  // |det| > Bd. An inactive interval end is +inf: certified positive. For float input nothing
+  // overflows (proofs/06-exact.md § filter); for double input an overflowed value (±inf, NaN)
+  // must certify nothing: NaN fails every comparison, and the probe below catches ±inf.
+  const bool neg = k.det < W(0);
+  const W adet = neg ? -k.det : k.det;
+  const W su = neg ? -k.nu : k.nu, sv = neg ? -k.nv : k.nv, sw = neg ? -nw : nw;
+  const W smin = lower ? (neg ? -gmin : gmin) : inf, smax = upper ? (neg ? -gmax : gmax) : inf;
+  bool finite = true;
+  if constexpr (std::is_same_v<T, double>) {
+    const W probe = ((k.det - k.det) + (k.nu - k.nu)) + ((k.nv - k.nv) + (nw - nw)) +
+                    ((gmin - gmin) + (gmax - gmax));
+    finite = probe == W(0);
+  }
+  bool side = true;  // the culling side, meaningful when det is certified
+  if constexpr (O::cull == cull::back) side = !neg;
+  if constexpr (O::cull == cull::front) side = neg;
+  const bool cd = adet > Bd;
+  const bool all_positive = cd & (su > Bu) & (sv > Bv) & (sw > Bw) & (smin > Bgmin) & (smax > Bgmax);
+  const bool any_negative = (su < -Bu) | (sv < -Bv) | (sw < -Bw) | (smin < -Bgmin) | (smax < -Bgmax);
+  // A miss is certain when the interval is bad, or det is certified and the culling side or a
+  // certified sign is wrong; a hit is certain when every sign is certified positive.
+  if ((!interval_ok) | (cd & finite & ((!side) | any_negative))) {
+    return hit<T>{false, T(0), T(0), T(0)};
+  }
+  if (!(all_positive & finite & side)) return exact_slow<O>(r, v0, v1, v2);
 
   // Certified hit. Outputs: float results are certified correctly rounded when both ends of
   // the error interval [q − E, q + E] round to the same float (proofs/06-exact.md § outputs);
