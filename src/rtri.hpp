@@ -119,6 +119,8 @@ accept that NaN/Inf input and the bounds are then unspecified."
 #include <cfloat>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <initializer_list>
 #include <limits>
 #include <type_traits>
 
@@ -203,12 +205,20 @@ inline constexpr double fast_det_tiny<double> = 0x1p-1073;
 
 /// exact_filter: for exact mode's double evaluation of det, u·det, v·det, t·det from float or
 /// double input, |fl(x) − x| ≤ exact_filter · fl(M), M the product of the max-norms of the
-/// three vectors of x's triple product (6 monomials, ≤ 8 stacked roundings): 6·γ(8)/(1 − u)^5
-/// rounded up, u = 2^-53. proofs/06-exact.md § filter; proofs/gappa/exact_filter.g.
+/// three vectors of x's triple product (6 monomials, ≤ 8 stacked roundings): at least
+/// 6·γ(8)/(1 − u)^6, u = 2^-53 (the literal is 48u(1 + 21.3u)).
+/// proofs/06-exact.md § filter; proofs/gappa/exact_filter.g, exact_filter_lemma.g.
 inline constexpr double exact_filter = 0x1.8000000000010p-48;
 /// exact_filter_sum: the same for (det − u·det) − v·det and t·det − tmin·det, against the sum
-/// of the M of their parts: 60·u (1 + 2^-48). proofs/06-exact.md § filter.
+/// of the M of their parts (≤ 9 roundings): at least 6·γ(9)/(1 − u)^8 (the literal is
+/// 60u + 2^-96). proofs/06-exact.md § filter; proofs/gappa/exact_filter_sum.g.
 inline constexpr double exact_filter_sum = 0x1.e000000000010p-48;
+/// exact_output_slack and exact_output_rel: the float output test's error interval is
+/// E = (B_n + |q|·B_det)·(exact_output_slack/|det|) + exact_output_rel·|q| around
+/// q = fl(n·fl(1/det)); 1.01 (≥ 1.00098 needed) and 2^-51 (≥ about 3u needed).
+/// proofs/06-exact.md § 6.3; proofs/gappa/exact_output_div.g, exact_output_q.g.
+inline constexpr double exact_output_slack = 0x1.028f5c28f5c29p+0;
+inline constexpr double exact_output_rel = 0x1p-51;
 
 }  // namespace bounds
 
@@ -675,12 +685,26 @@ inline int dy_tie_sign(const dvec<N>& a, const dvec<N>& b, const dvec<N>& D) noe
   return dy_sign(c.z);
 }
 
+/// Whether x is finite, read from its exponent bits: no floating-point operation, so not even
+/// -ffinite-math-only (under RTRI_ALLOW_FAST_MATH) can fold it away. The exact path relies on it
+/// before converting values to integers.
+template <class T>
+inline bool finite_bits(T x) noexcept {
+  using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+  constexpr int p = std::numeric_limits<T>::digits;  // 24 or 53
+  constexpr U exp_mask = ((U(1) << (sizeof(T) * 8 - p)) - 1) << (p - 1);
+  U b;
+  std::memcpy(&b, &x, sizeof b);
+  return (b & exp_mask) != exp_mask;
+}
 template <class T>
 inline bool all_finite(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1,
                        const vec3<T>& v2) noexcept {
-  const T probe = (nonfinite_probe(r.origin) + nonfinite_probe(r.dir)) +
-                  (nonfinite_probe(v0) + nonfinite_probe(v1)) + nonfinite_probe(v2);
-  return probe == T(0);
+  bool ok = true;
+  for (const vec3<T>* v : {&r.origin, &r.dir, &v0, &v1, &v2}) {
+    ok = ok && finite_bits(v->x) && finite_bits(v->y) && finite_bits(v->z);
+  }
+  return ok;
 }
 
 /// The exact decision and correctly rounded outputs, entirely in dyadic arithmetic. Returns
@@ -697,7 +721,9 @@ hit<T> exact_slow(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1,
   ++RTRI_FALLBACK_COUNTER;  // instrumentation for tests and benchmarks: an lvalue they define
 #endif
   if (!all_finite(r, v0, v1, v2)) return miss;
-  if (!(r.tmin <= r.tmax) || r.tmin == inf || r.tmax == -inf) return miss;  // NaN or empty
+  const bool nan_bound = !finite_bits(r.tmin) && r.tmin != -inf;  // NaN (bits, as above)
+  if (nan_bound || (!finite_bits(r.tmax) && r.tmax != inf)) return miss;
+  if (!(r.tmin <= r.tmax) || r.tmin == inf || r.tmax == -inf) return miss;  // empty
   constexpr int N = exact_limbs<T>;
   dvec<N> S, D, a, b, c, e0, e1, bb, P, Q;
   dv_set(S, r.origin);
@@ -802,8 +828,10 @@ hit<T> exact_kernel(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1,
   const W Bu = bounds::exact_filter * Mu + tiny;
   const W Bv = bounds::exact_filter * Mv + tiny;
   const W Bw = bounds::exact_filter_sum * ((Md + Mu) + Mv) + tiny;
-  const W Bgmin = bounds::exact_filter_sum * (Mt + std::fabs(lo_t) * Md) + tiny;
-  const W Bgmax = bounds::exact_filter_sum * (Mt + std::fabs(hi_t) * Md) + tiny;
+  // det's underflow error is multiplied by |tmin| or |tmax| in these two (proofs/06-exact.md
+  // § 6.1.7): the absolute term scales with the bound.
+  const W Bgmin = bounds::exact_filter_sum * (Mt + std::fabs(lo_t) * Md) + tiny * (W(1) + std::fabs(lo_t));
+  const W Bgmax = bounds::exact_filter_sum * (Mt + std::fabs(hi_t) * Md) + tiny * (W(1) + std::fabs(hi_t));
 
   // Signs relative to det, by an exact negation: xs = x·sign(det). Since |fl(x) − x| ≤ B, x is
   // certified positive when xs > B and certified negative when xs < −B; det is certified when
@@ -839,14 +867,17 @@ hit<T> exact_kernel(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1,
   if constexpr (std::is_same_v<T, float>) {
     const W inv = W(1) / k.det;
     const W ainv = std::fabs(inv);
-    constexpr W u2 = 0x1p-51;  // 4·2^-53
+    // The error interval's formula holds when det's relative error is at most 2^-10
+    // (proofs/06-exact.md § 6.3, proofs/gappa/exact_output_div.g assumes this value).
     const bool det_well = Bd * ainv <= 0x1p-10;
-    auto rounded = [&](W n, W Bn, float& out) {
+    auto rounded = [&](W n, W Bn, float& out) -> bool {
       const W q = n * inv;
-      const W E = (Bn + std::fabs(q) * Bd) * (1.01 * ainv) + u2 * std::fabs(q);
+      const W E = (Bn + std::fabs(q) * Bd) * (bounds::exact_output_slack * ainv) +
+                  bounds::exact_output_rel * std::fabs(q);
       const float lo = static_cast<float>(q - E), hi = static_cast<float>(q + E);
       out = lo;
-      return lo == hi;
+      // Same float, and the same sign of zero (-0 == +0 would let a tiny positive u become -0).
+      return (lo == hi) & (std::signbit(lo) == std::signbit(hi));
     };
     float t = 0, u = 0, v = 0;
     bool ok = det_well & rounded(k.nt, bounds::exact_filter * Mt, t);

@@ -17,6 +17,9 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/property/CMakeLists.txt)
   add_subdirectory(property)
 endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/CMakeLists.txt)
+  add_subdirectory(tools)
+endif()
 
 # The machine-checked error bounds: every Gappa script passes, and the header's constants are
 # the proven ones (or weaker).

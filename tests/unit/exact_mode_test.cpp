@@ -238,6 +238,36 @@ TYPED_TEST(ExactMode, FilterAndExactPathAgreeOnRandomAndGridCases) {
   EXPECT_GT(hits, 150) << "the family no longer produces enough hits to mean anything";
 }
 
+TEST(ExactModeDouble, IntervalBoundsScaleTheUnderflowTermOfTheFilter) {
+  // Found by the proof of the filter (proofs/06-exact.md § 6.1.7): det's products are
+  // subnormal and tmin is huge, so det's absolute error times tmin exceeded the unscaled bound
+  // and the filter certified a wrong miss. Exactly t = 2^999, u = v = 1/4.
+  const double c = 0x1.0006p-60;
+  const rtri::ray<double> r{{0x1p-2, -0x1p-1, c / 4}, {0, 0x1p-1000, 0}, 0x1.ffffep+998,
+                            std::numeric_limits<double>::infinity()};
+  const V<double> v0{0, 0, 0}, v1{1, 0, 0}, v2{0, 0, c};
+  const auto h = both<exact>(r, v0, v1, v2);
+  EXPECT_TRUE(h.hit) << show_case(r, v0, v1, v2);
+  EXPECT_EQ(h.t, 0x1p999);
+  EXPECT_EQ(h.u, 0.25);
+  EXPECT_EQ(h.v, 0.25);
+  // The mirror case through tmax.
+  const double c2 = 0x1.0002p-60;
+  const rtri::ray<double> r2{{0x1p-2, -0x1p-1, c2 / 4}, {0, 0x1p-1000, 0}, 0, 0x1.00001p+999};
+  EXPECT_TRUE(both<exact>(r2, v0, v1, V<double>{0, 0, c2}).hit);
+}
+
+TEST(ExactModeFloat, ATinyPositiveWeightRoundsToPlusZero) {
+  // Exactly u = 2^-249, which rounds to +0 in float; the filter's rounding test once accepted
+  // -0 == +0 and reported u = -0.
+  const V<float> v0{0, 0, 0}, v1{0x1p100f, 0, 0}, v2{0, 0x1p100f, 0};
+  const rtri::ray<float> r{{0x1p-149f, 0x1p-140f, -0x1.53a06ep-102f}, {0, 0, 1}};
+  const auto h = both<exact>(r, v0, v1, v2);
+  ASSERT_TRUE(h.hit) << show(h);
+  EXPECT_FALSE(std::signbit(h.u)) << show(h.u);
+  EXPECT_EQ(h.u, 0.0f);
+}
+
 // ---- edges::unique: each crossing counts once ----------------------------------------------
 
 template <class T>

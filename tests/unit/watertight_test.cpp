@@ -132,7 +132,9 @@ struct typical_case {
 template <class T>
 std::vector<typical_case<T>> typical_cases(int n, std::uint64_t seed) {
   std::mt19937_64 g(seed);
-  auto u = [&] { return static_cast<double>(static_cast<std::int64_t>(g() >> 11) - (1LL << 52)) * 0x1p-52; };
+  auto u = [&] {
+    return static_cast<double>(static_cast<std::int64_t>(g() >> 11) - (1LL << 52)) * 0x1p-52;
+  };
   std::vector<typical_case<T>> out;
   while (static_cast<int>(out.size()) < n) {
     double nz[3] = {u(), u(), u()};
@@ -197,8 +199,8 @@ TYPED_TEST(Watertight, MissesAwayFromTheTriangleAgreeWithFastMode) {
   int checked = 0;
   for (const auto& k : typical_cases<T>(2000, 12)) {
     const V<T> mid{(k.b.x + k.c.x) / 2, (k.b.y + k.c.y) / 2, (k.b.z + k.c.z) / 2};
-    const V<T> out = add(mid, V<T>{T(0.2) * (mid.x - k.a.x), T(0.2) * (mid.y - k.a.y),
-                                   T(0.2) * (mid.z - k.a.z)});
+    const V<T> out = add(
+        mid, V<T>{T(0.2) * (mid.x - k.a.x), T(0.2) * (mid.y - k.a.y), T(0.2) * (mid.z - k.a.z)});
     const rtri::ray<T> r{k.r.origin, minus(out, k.r.origin)};
     EXPECT_FALSE(rtri::intersect(r, k.a, k.b, k.c).hit) << show_case(r, k.a, k.b, k.c);
     EXPECT_FALSE(rtri::intersect<wt>(r, k.a, k.b, k.c).hit) << show_case(r, k.a, k.b, k.c);
@@ -300,12 +302,15 @@ TYPED_TEST(Watertight, VerticesAndEdgePointsAreHitsWithExactTUV) {
   }
 }
 
-TYPED_TEST(Watertight, APointOneRepresentableStepOutsideAnEdgeIsAMiss) {
+TYPED_TEST(Watertight, APointOutsideAnEdgeByFarLessThanAnUlpIsAMiss) {
   using T = TypeParam;
   // The edge functions have exact signs, so the closed triangle is exact for these sheared
-  // coordinates (no shear here): one step outside is outside, unlike in fast mode.
+  // coordinates (no shear here): a point outside is outside, unlike in fast mode. float: the
+  // smallest subnormal (its products are exact in double); double: 2^-400, within the double
+  // kernel's hypothesis (H2) (non-zero sheared coordinates at least 2^-430).
   const V<T> a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0};
-  const T below0 = -std::numeric_limits<T>::denorm_min();
+  const T below0 = std::is_same_v<T, float> ? -std::numeric_limits<T>::denorm_min()
+                                            : -static_cast<T>(std::ldexp(1.0, -400));
   EXPECT_FALSE(rtri::intersect<wt>(down_at(T(0.5), below0), a, b, c).hit);
   EXPECT_FALSE(rtri::intersect<wt>(down_at(below0, T(0.5)), a, b, c).hit);
   const T above_half = std::nextafter(T(0.5), T(1));
@@ -475,21 +480,22 @@ T& slot(rtri::ray<T>& r, V<T>& v0, V<T>& v1, V<T>& v2, int i) {
   return i % 3 == 0 ? v.x : (i % 3 == 1 ? v.y : v.z);
 }
 
-TYPED_TEST(Watertight, NaNOrInfInAnyCoordinateIsAMiss) {
+TYPED_TEST(Watertight, NaNOrInfInAnyCoordinateIsAMissEvenWithoutRejectNonfinite) {
   using T = TypeParam;
+  // A NaN or Inf coordinate makes det or den NaN or infinite (proofs/05-watertight.md § NaN and
+  // Inf), so the case is a miss under every option, reject_nonfinite = false included.
   for (int i = 0; i < 15; ++i) {
     for (T s : specials<T>()) {
       for_each_options([&](auto o, const char* name) {
         using O = decltype(o);
-        worked<T> w;
-        slot(w.r, w.v0, w.v1, w.v2, i) = s;
-        const auto h = rtri::intersect<O>(w.r, w.v0, w.v1, w.v2);
-        if constexpr (O::reject_nonfinite) {
-          EXPECT_FALSE(h.hit) << name << " slot " << i << "\n" << show_case(w.r, w.v0, w.v1, w.v2);
-        } else if (h.hit) {
-          // The caller promised finite input; a hit must still report finite values.
-          EXPECT_TRUE(std::isfinite(h.t) && std::isfinite(h.u) && std::isfinite(h.v))
-              << name << " slot " << i << " " << show(h);
+        for (int variant = 0; variant < 3; ++variant) {
+          worked<T> w;
+          if (variant == 1) w.r.dir = {T(0.5), T(-3), T(0.25)};  // y dominant, negative
+          if (variant == 2) w.r.dir = {T(0.5), T(0.25), T(4)};   // z dominant
+          slot(w.r, w.v0, w.v1, w.v2, i) = s;
+          EXPECT_FALSE(rtri::intersect<O>(w.r, w.v0, w.v1, w.v2).hit)
+              << name << " slot " << i << "\n"
+              << show_case(w.r, w.v0, w.v1, w.v2);
         }
       });
     }
@@ -538,18 +544,19 @@ static_assert(1.0f + 2e-23f == 1.0f, "1 + 2e-23f rounds to 1.0f: it bounds nothi
 
 TYPED_TEST(Watertight, TheBoundConstantCoversItsDerivation) {
   using T = TypeParam;
-  // proofs/05-watertight.md § watertight_t: K = [γ3(1+ρT) + ρT + ρd] / (1 − ρd), times
-  // (1+u)/(1−u)^4 for the evaluation of E, u = 2^-53; μ is the relative error of one edge
-  // function: u (float input: one rounding) or 2u (double input: Kahan).
+  // proofs/05-watertight.md § 5, Theorem T: |t − t_K| ≤ K·max|Z|/|Dz| with
+  // K = [g3·(1 + rt) + rt + rd] / (1 − rd), and the kernel's E is at least (1 − 5u)·c·max|Z|/|Dz|,
+  // so c ≥ K / (1 − 5u). rt, rd: one term of Tn and of det (float input: the edge function is
+  // rounded once; double input: Kahan, 2u); g3: den, q, t (proofs/gappa/watertight_*.g).
   using L = long double;
   static_assert(std::numeric_limits<L>::digits >= 64, "needs x87 long double");
   const L u = std::ldexp(L(1), -53);
-  const L mu = std::is_same_v<T, float> ? u : 2 * u;
-  auto g = [&](int n) { return n * u / (1 - n * u); };
-  const L rho_t = (1 + mu) * (1 + u) * (1 + u) * (1 + u) - 1;
-  const L rho_d = (1 + mu) * (1 + u) * (1 + u) - 1;
-  const L K = (g(3) * (1 + rho_t) + rho_t + rho_d) / (1 - rho_d);
-  const L c = K * (1 + u) / ((1 - u) * (1 - u) * (1 - u) * (1 - u));
+  const bool f = std::is_same_v<T, float>;
+  const L rt = f ? 4 * u + 7 * u * u : 5 * u + 10 * u * u;
+  const L rd = f ? 3 * u + 4 * u * u : 4 * u + 6 * u * u;
+  const L g3 = 3 * u + 5 * u * u;
+  const L K = (g3 * (1 + rt) + rt + rd) / (1 - rd);
+  const L c = K / (1 - 5 * u);
   EXPECT_GE(static_cast<L>(rtri::bounds::watertight_t<T>), c)
       << show(static_cast<double>(c)) << " needed";
   EXPECT_LE(static_cast<L>(rtri::bounds::watertight_t<T>), c * L(1.01)) << "no more than 1% slack";
@@ -579,11 +586,15 @@ int exact_sign(double a, double b, double c, double d) {
   q <<= (eq - e);
   return p > q ? 1 : (p < q ? -1 : 0);
 }
-int sign_of(double x) { return x > 0 ? 1 : (x < 0 ? -1 : 0); }
+int sign_of(double x) {
+  return x > 0 ? 1 : (x < 0 ? -1 : 0);
+}
 
 TEST(WatertightEdgeFunctions, DoubleKahanEdgeFunctionHasTheExactSign) {
   std::mt19937_64 g(3);
-  auto unit = [&] { return static_cast<double>(static_cast<std::int64_t>(g() >> 11) - (1LL << 52)) * 0x1p-52; };
+  auto unit = [&] {
+    return static_cast<double>(static_cast<std::int64_t>(g() >> 11) - (1LL << 52)) * 0x1p-52;
+  };
   int zeros = 0, rounded_equal = 0, checked = 0;
   for (int i = 0; i < 200000; ++i) {
     const int k1 = static_cast<int>(g() % 120) - 60, k2 = static_cast<int>(g() % 120) - 60;
@@ -610,7 +621,8 @@ TEST(WatertightEdgeFunctions, DoubleKahanEdgeFunctionHasTheExactSign) {
         break;
       }
     }
-    // wt_edge(ax, ay, bx, by) = ax·by − ay·bx: with (ax, ay, bx, by) = (a, c, d, b) it is a·b − c·d.
+    // wt_edge(ax, ay, bx, by) = ax·by − ay·bx: with (ax, ay, bx, by) = (a, c, d, b) it is a·b −
+    // c·d.
     const double e = rtri::detail::wt_edge(a, c, d, b);
     const int want = exact_sign(a, b, c, d);
     ASSERT_EQ(sign_of(e), want) << "a·b − c·d with a " << show(a) << " b " << show(b) << " c "
@@ -628,7 +640,9 @@ TEST(WatertightEdgeFunctions, DoubleKahanEdgeFunctionHasTheExactSign) {
 
 TEST(WatertightEdgeFunctions, FloatEdgeFunctionIsTheExactValueRoundedOnceAndAntisymmetric) {
   std::mt19937_64 g(4);
-  auto unit = [&] { return static_cast<float>(static_cast<std::int64_t>(g() >> 40) - (1LL << 23)) * 0x1p-23f; };
+  auto unit = [&] {
+    return static_cast<float>(static_cast<std::int64_t>(g() >> 40) - (1LL << 23)) * 0x1p-23f;
+  };
   int rounded_equal = 0;
   for (int i = 0; i < 200000; ++i) {
     const int k = static_cast<int>(g() % 60) - 30;
@@ -724,8 +738,12 @@ std::vector<V<T>> points(std::initializer_list<std::array<double, 3>> ps, double
 
 template <class T>
 std::vector<V<T>> outside_points(double scale = 1, std::array<double, 3> off = {0, 0, 0}) {
-  return points<T>({{3, 0.5, 0.2}, {-2.2, 1.7, -2.9}, {0.1, -4, 0.3}, {1.3, 2.1, 3.7},
-                    {-3.5, -0.5, 1.1}, {0.3, 0.2, -5}},
+  return points<T>({{3, 0.5, 0.2},
+                    {-2.2, 1.7, -2.9},
+                    {0.1, -4, 0.3},
+                    {1.3, 2.1, 3.7},
+                    {-3.5, -0.5, 1.1},
+                    {0.3, 0.2, -5}},
                    scale, off);
 }
 template <class T>
@@ -744,9 +762,10 @@ void expect_no_cracks(const char* name, const rtri_test::mesh<T>& m,
   EXPECT_GT(w.rays, 1000) << name;
   EXPECT_EQ(w.misses, 0) << name << ": " << w.misses << " of " << w.rays
                          << " rays passed between triangles; first: " << w.first_miss;
-  std::printf("[ watertight %-6s ] %-30s %6ld rays, misses %ld, hit two or more faces %ld (%.2f%%)\n",
-              sizeof(T) == 4 ? "float" : "double", name, w.rays, w.misses, w.multi,
-              100.0 * static_cast<double>(w.multi) / static_cast<double>(w.rays));
+  std::printf(
+      "[ watertight %-6s ] %-30s %6ld rays, misses %ld, hit two or more faces %ld (%.2f%%)\n",
+      sizeof(T) == 4 ? "float" : "double", name, w.rays, w.misses, w.multi,
+      100.0 * static_cast<double>(w.multi) / static_cast<double>(w.rays));
 }
 
 TYPED_TEST(Watertight, NoRayAimedAtAnEdgeOrVertexOfAnIcospherePassesBetweenItsTriangles) {
@@ -763,7 +782,8 @@ TYPED_TEST(Watertight, NoRayPassesBetweenTrianglesWhoseSharedVerticesArePerturbe
   expect_no_cracks("perturbed icosphere, outside", p, outside_points<T>());
   expect_no_cracks("perturbed icosphere, inside", p, inside_sphere<T>());
   const auto far = rtri_test::transformed(p, 100, {1000, -2000, 500});
-  expect_no_cracks("perturbed icosphere x100, far", far, outside_points<T>(100, {1000, -2000, 500}));
+  expect_no_cracks("perturbed icosphere x100, far", far,
+                   outside_points<T>(100, {1000, -2000, 500}));
 }
 
 TYPED_TEST(Watertight, NoRayPassesBetweenTheTrianglesOfANonConvexTorus) {
@@ -810,8 +830,16 @@ void expect_odd_crossings(const char* name, const rtri_test::mesh<T>& m,
   const auto edges = rtri_test::edges_of(m);
   long rays = 0, bad = 0;
   std::string first;
-  auto check = [&](const V<T>& S, const V<T>& target) {
+  const auto around = rtri_test::vertex_faces(m);
+  auto check = [&](const V<T>& S, const V<T>& target, const std::vector<int>& faces) {
     const rtri::ray<T> r{S, minus(target, S)};
+    // Only targets where the ray crosses the surface (see shoot_at_edges_and_vertices): a
+    // ray that grazes a non-convex mesh at a silhouette touches it without crossing.
+    const int f0 = facing(m, faces[0], r.dir);
+    if (f0 == 0) return;
+    for (int f : faces) {
+      if (facing(m, f, r.dir) != f0) return;
+    }
     const int n = crossings(m, r);
     ++rays;
     if ((n % 2 == 0 || (exactly && n != exactly)) && bad++ == 0) {
@@ -822,9 +850,10 @@ void expect_odd_crossings(const char* name, const rtri_test::mesh<T>& m,
     for (std::size_t e = 0; e < edges.size(); e += 3) {  // every third edge: O(rays · faces)
       const V<T>& a = m.vertices[edges[e].a];
       const V<T>& b = m.vertices[edges[e].b];
-      check(S, V<T>{(a.x + b.x) / T(2), (a.y + b.y) / T(2), (a.z + b.z) / T(2)});
+      check(S, V<T>{(a.x + b.x) / T(2), (a.y + b.y) / T(2), (a.z + b.z) / T(2)},
+            {edges[e].f0, edges[e].f1});
     }
-    for (std::size_t v = 0; v < m.vertices.size(); v += 3) check(S, m.vertices[v]);
+    for (std::size_t v = 0; v < m.vertices.size(); v += 3) check(S, m.vertices[v], around[v]);
   }
   EXPECT_GT(rays, 300) << name;
   EXPECT_EQ(bad, 0) << name << ": " << bad << " of " << rays << " rays; first: " << first;
