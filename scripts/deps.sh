@@ -5,7 +5,7 @@ set -euo pipefail
 case "${1:-}" in
   main) pkgs=(cmake ninja-build g++) ;;
   test) pkgs=(cmake ninja-build g++ clang clang-tidy libclang-rt-14-dev libgtest-dev libboost-dev
-              librapidcheck-dev gappa) ;;
+              librapidcheck-dev gappa libbenchmark-dev) ;;
   *) echo "usage: scripts/deps.sh main|test" >&2; exit 2 ;;
 esac
 missing=()

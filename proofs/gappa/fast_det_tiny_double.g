@@ -31,7 +31,7 @@
 # script: fast_det >= about 0x1.c00000000000aap-51 (0x1.c00000000000ap-51 is rejected,
 # 0x1.c00000000000bp-51 proven) and fast_det_tiny >= about 1.25 lam (159/128 lam is rejected,
 # 161/128 lam proven); 1.25 lam is not a double: the smallest double above it is 2 lam, the header's.
-#@-Eprecision=200
+#@-Eprecision=600
 @rnd = float<ieee_64, ne>;
 
 u = 1b-53;
@@ -40,11 +40,14 @@ G7 = 63050394783186966b-106;
 fast_det = 0x1.c0000000001p-51;
 fast_det_tiny = 0x1p-1073;
 
-# The right-hand side of (h1) after eliminating A with (h2) and X with (h3): |Err| <= R.
-g = G7 / (1 - G7);
-k1 = lam * (1 + u) * (1 + u) * (1 + u) * (1 + u) / ((1 - G7) * (1 - u) * (1 - u));
-k0 = 3 / 2 * lam * (1 + u) * (1 + u) * (1 + u) * (1 + u) / (1 - G7);
-B = lam * (1 + u) * (1 + u) * (1 + u) * (1 + u) * (X + 3 / 2);
+# The right-hand side of (h1) after eliminating A with (h2) and X with (h3): |Err| <= R, with
+# dyadic constants rounded up (so that no hint divides): g >= G7 / (1 - G7),
+# k1 >= (1 + g) lam (1 + u)^4 / (1 - u)^2, k0 >= 3/2 (1 + g) lam (1 + u)^4 (exactly: the terms KA, KX, K0
+# of L below are >= 0), each within a relative 1e-30 of the exact value.
+g = 1439816487656056908238976948709757055154252333458951401296103163b-260;
+k1 = 1606938044258992594819462739528544237518616942884580193468419b-1274;
+k0 = 2410407066388488357011309344557118195397115641786516555956228b-1274;
+B = lam * (1 + u) * (1 + u) * (1 + u) * (1 + u) * (X + 3b-1);
 R = g * M + k1 * s1 + k0;
 
 # The threshold, as fast_kernel evaluates it.
@@ -65,7 +68,11 @@ T4 = s2 - (1 - u) * (s1 + 2);
 U0 = thr0 - (1 - u) * (a + b) + lam;
 U1 = thr1 - (1 - u) * (cM + b) + lam;
 U2 = thr2 - (1 - u) * (a + ts) + lam;
-L = g * (M - (1 - G7) * A + B) + k1 * (s1 - (1 - u) * (1 - u) * X) + (G7 * A + B - |Err|);
+KA = g * (1 - G7) - G7;
+KX = k1 * (1 - u) * (1 - u) - (1 + g) * lam * (1 + u) * (1 + u) * (1 + u) * (1 + u);
+K0 = k0 - 3b-1 * (1 + g) * lam * (1 + u) * (1 + u) * (1 + u) * (1 + u);
+L = g * (M - (1 - G7) * A + B) + k1 * (s1 - (1 - u) * (1 - u) * X) + (G7 * A + B - |Err|)
+    + KA * A + KX * X + K0;
 
 { M in [0, 0x1.fffffffffffffp1023] /\ s1 in [0, 0x1.fffffffffffffp1023]
   /\ A in [0, 1b1025] /\ X in [0, 1b1025] /\ |Err| <= 1b1025

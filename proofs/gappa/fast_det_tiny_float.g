@@ -31,6 +31,7 @@
 # script: fast_det >= about 0x1.c000154p-22 (0x1.c00014p-22 is rejected, 0x1.c00016p-22 proven) and
 # fast_det_tiny >= about 1.25 lam (159/128 lam is rejected, 5/4 lam proven); 1.25 lam is not a
 # float: the smallest float above it is 2 lam, the header's.
+#@-Eprecision=400
 @rnd = float<ieee_32, ne>;
 
 u = 1b-24;
@@ -39,11 +40,14 @@ G7 = 117440534b-48;
 fast_det = 0x1.c01p-22;
 fast_det_tiny = 0x1p-148;
 
-# The right-hand side of (h1) after eliminating A with (h2) and X with (h3): |Err| <= R.
-g = G7 / (1 - G7);
-k1 = lam * (1 + u) * (1 + u) * (1 + u) * (1 + u) / ((1 - G7) * (1 - u) * (1 - u));
-k0 = 3 / 2 * lam * (1 + u) * (1 + u) * (1 + u) * (1 + u) / (1 - G7);
-B = lam * (1 + u) * (1 + u) * (1 + u) * (1 + u) * (X + 3 / 2);
+# The right-hand side of (h1) after eliminating A with (h2) and X with (h3): |Err| <= R, with
+# dyadic constants rounded up (so that no hint divides): g >= G7 / (1 - G7),
+# k1 >= (1 + g) lam (1 + u)^4 / (1 - u)^2, k0 >= 3/2 (1 + g) lam (1 + u)^4 (exactly: the terms KA, KX, K0
+# of L below are >= 0), each within a relative 1e-30 of the exact value.
+g = 581537599731063992837332065250738827b-140;
+k1 = 1267651582481043306664104742657b-249;
+k0 = 1901477147047804897167705070705b-249;
+B = lam * (1 + u) * (1 + u) * (1 + u) * (1 + u) * (X + 3b-1);
 R = g * M + k1 * s1 + k0;
 
 # The threshold, as fast_kernel evaluates it.
@@ -64,7 +68,11 @@ T4 = s2 - (1 - u) * (s1 + 2);
 U0 = thr0 - (1 - u) * (a + b) + lam;
 U1 = thr1 - (1 - u) * (cM + b) + lam;
 U2 = thr2 - (1 - u) * (a + ts) + lam;
-L = g * (M - (1 - G7) * A + B) + k1 * (s1 - (1 - u) * (1 - u) * X) + (G7 * A + B - |Err|);
+KA = g * (1 - G7) - G7;
+KX = k1 * (1 - u) * (1 - u) - (1 + g) * lam * (1 + u) * (1 + u) * (1 + u) * (1 + u);
+K0 = k0 - 3b-1 * (1 + g) * lam * (1 + u) * (1 + u) * (1 + u) * (1 + u);
+L = g * (M - (1 - G7) * A + B) + k1 * (s1 - (1 - u) * (1 - u) * X) + (G7 * A + B - |Err|)
+    + KA * A + KX * X + K0;
 
 { M in [0, 0x1.fffffep127] /\ s1 in [0, 0x1.fffffep127]
   /\ A in [0, 1b129] /\ X in [0, 1b129] /\ |Err| <= 1b129

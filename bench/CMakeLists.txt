@@ -1,0 +1,15 @@
+# Benchmarks (Google Benchmark, Debian libbenchmark-dev). Speed claims live here as ratios
+# measured side by side in one run, never in timed tests.
+find_package(benchmark REQUIRED)
+find_package(rapidcheck REQUIRED)
+add_executable(kernels_bench kernels_bench.cpp)
+target_include_directories(kernels_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/property)
+target_compile_features(kernels_bench PRIVATE cxx_std_17)
+target_compile_options(kernels_bench PRIVATE -Wall -Wextra -Wpedantic -Werror)
+target_link_libraries(kernels_bench PRIVATE rtri::rtri benchmark::benchmark rapidcheck)
+
+# A smoke run keeps the benchmark from rotting; it asserts nothing about speed.
+if(RTRI_BUILD_TESTS)
+  add_test(NAME bench.smoke COMMAND kernels_bench --cases 64 --benchmark_min_time=0.001
+                                    --benchmark_filter=typical)
+endif()

@@ -1,0 +1,131 @@
+// Speed of rtri's modes on the property suite's input families, side by side in one run.
+//
+// Each benchmark runs one kernel over the same N pre-generated cases of a family (the
+// generators of tests/property/generators.hpp, fixed seed). The table printed at the end gives
+// ns per test and the ratio to fast float with default options on the same family, all from this
+// run; and, for exact mode, how often the exact fallback ran.
+//   bench/kernels_bench [--cases N] [google-benchmark flags]
+static long g_fallbacks = 0;
+#define RTRI_FALLBACK_COUNTER g_fallbacks
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "generators.hpp"
+#include "rtri.hpp"
+
+namespace {
+
+struct exact : rtri::defaults {
+  static constexpr rtri::mode mode = rtri::mode::exact;
+};
+struct exact_unique : exact {
+  static constexpr rtri::edges edges = rtri::edges::unique;
+};
+
+std::size_t g_cases = 4096;
+
+template <class T>
+const std::vector<rtri_test::tri_case<T>>& cases(const rtri_test::family<T>& f) {
+  static std::map<std::string, std::vector<rtri_test::tri_case<T>>> cache;
+  auto& v = cache[f.name];
+  if (v.empty()) v = rtri_test::sample(f, g_cases, 20261213);
+  return v;
+}
+
+struct row {
+  double ns = 0;
+  double fallback_rate = -1;
+};
+std::map<std::string, row> g_rows;  // key: family/precision/kernel
+
+template <class O, class T>
+void run_kernel(benchmark::State& state, const rtri_test::family<T>* f, const char* kernel) {
+  const auto& cs = cases(*f);
+  long hits = 0;
+  const long before = g_fallbacks;
+  for (auto _ : state) {
+    for (const auto& c : cs) {
+      const rtri::hit<T> h = rtri::intersect<O>(c.r, c.v0, c.v1, c.v2);
+      hits += h.hit;
+      benchmark::DoNotOptimize(h);
+    }
+  }
+  benchmark::DoNotOptimize(hits);
+  const double tests = double(state.iterations()) * double(cs.size());
+  state.counters["fallback_rate"] = double(g_fallbacks - before) / tests;
+  state.counters["hit_rate"] = double(hits) / tests;
+  (void)kernel;
+}
+
+template <class T>
+void register_all() {
+  for (const auto& f : rtri_test::families<T>()) {
+    const std::string base = std::string(f.name) + "/" + rtri_test::precision_name<T>() + "/";
+    benchmark::RegisterBenchmark((base + "fast").c_str(), run_kernel<rtri::defaults, T>, &f, "fast");
+    benchmark::RegisterBenchmark((base + "exact").c_str(), run_kernel<exact, T>, &f, "exact");
+    benchmark::RegisterBenchmark((base + "exact_unique").c_str(), run_kernel<exact_unique, T>, &f,
+                                 "exact_unique");
+  }
+}
+
+class table_reporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& r : runs) {
+      if (r.run_type != Run::RT_Aggregate || r.aggregate_name != "median") {
+        if (r.run_type == Run::RT_Aggregate) continue;
+      }
+      row& w = g_rows[r.run_name.function_name];
+      // With repetitions the median aggregate overwrites the individual runs.
+      w.ns = r.GetAdjustedRealTime() / double(g_cases);
+      auto it = r.counters.find("fallback_rate");
+      if (it != r.counters.end()) w.fallback_rate = it->second.value;
+    }
+  }
+};
+
+void print_table() {
+  std::printf("\n| family | precision | kernel | ns/test | ratio to fast float | exact fallbacks per test |\n");
+  std::printf("|---|---|---|---:|---:|---:|\n");
+  for (const auto& [name, w] : g_rows) {
+    const std::string fam = name.substr(0, name.find('/'));
+    const std::string rest = name.substr(name.find('/') + 1);
+    const std::string prec = rest.substr(0, rest.find('/'));
+    const std::string kern = rest.substr(rest.find('/') + 1);
+    const auto ref = g_rows.find(fam + "/float/fast");
+    const double ratio = ref != g_rows.end() && ref->second.ns > 0 ? w.ns / ref->second.ns : 0;
+    char fb[32] = "-";
+    if (kern != "fast") std::snprintf(fb, sizeof fb, "%.2e", w.fallback_rate);
+    std::printf("| %s | %s | %s | %.2f | %.2f | %s |\n", fam.c_str(), prec.c_str(), kern.c_str(),
+                w.ns, ratio, fb);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--cases") == 0 && i + 1 < argc) {
+      g_cases = std::strtoul(argv[++i], nullptr, 10);
+    } else {
+      args.push_back(argv[i]);
+    }
+  }
+  int n = static_cast<int>(args.size());
+  register_all<float>();
+  register_all<double>();
+  benchmark::Initialize(&n, args.data());
+  table_reporter rep;
+  benchmark::RunSpecifiedBenchmarks(&rep);
+  print_table();
+  benchmark::Shutdown();
+  return 0;
+}
