@@ -13,3 +13,10 @@ if(RTRI_BUILD_TESTS)
   add_test(NAME bench.smoke COMMAND kernels_bench --cases 64 --benchmark_min_time=0.001
                                     --benchmark_filter=typical)
 endif()
+
+# bench/instructions.sh runs this under callgrind: instructions per test, repeatable under load.
+add_executable(instructions instructions.cpp)
+target_include_directories(instructions PRIVATE ${PROJECT_SOURCE_DIR}/tests/property)
+target_compile_features(instructions PRIVATE cxx_std_17)
+target_compile_options(instructions PRIVATE -Wall -Wextra -Wpedantic -Werror)
+target_link_libraries(instructions PRIVATE rtri::rtri rapidcheck)

@@ -56,7 +56,10 @@
 //                                              dyadic big-integer arithmetic (proofs/06-exact.md).
 //                                              epsilon has no effect; non-finite input is always
 //                                              a miss; an exact t beyond T's range is a miss.
-//                                              watertight is a reserved name (not implemented).
+//                      rtri::mode::watertight  Woop–Benthin–Wald 2013 with exactly signed edge
+//                                              functions: no cracks between triangles that
+//                                              share vertices; vertex overload only. See
+//                                              MODE WATERTIGHT below.
 //    cull              rtri::cull::none        none | back (reject det < 0) | front (reject det > 0).
 //                                              det = 0 is a miss under every option.
 //    edges             rtri::edges::closed     closed: a point on an edge or vertex is a hit.
@@ -103,6 +106,39 @@
 //  * -ffast-math / -ffinite-math-only let the compiler delete the NaN and Inf checks: this
 //    header refuses to compile under them unless RTRI_ALLOW_FAST_MATH is defined, in which
 //    case the guarantees about NaN and Inf input are void.
+// ============================================================================================
+//  MODE WATERTIGHT  (proofs/05-watertight.md; vertex overload only)
+// ============================================================================================
+//  Woop, Benthin, Wald, "Watertight Ray/Triangle Intersection", JCGT 2(1), 2013: translate the
+//  vertices to the ray origin; take the axis kz of the largest |D| component as z, kx = kz+1,
+//  ky = kx+1 (mod 3), and swap kx and ky when D[kz] < 0 so that the winding, hence culling, is
+//  kept; shear so that the ray becomes the z axis; decide by the signs of the 2D edge functions
+//  U, V, W of the sheared vertices. What this header adds to the paper:
+//  * Every sheared coordinate p[kx] − S·p[kz] is one explicit std::fma: one rounding on every
+//    build, so a vertex shared by two triangles has the same sheared bits in both.
+//  * Every edge function has the EXACT sign for those sheared coordinates, so a shared edge
+//    gets opposite signs in its two triangles whatever the compiler contracts or reorders:
+//      float input:  a·b − c·d is evaluated in double, where both products of floats are exact:
+//                    one rounding of the exact value, the same bits with or without FMA
+//                    contraction, bitwise antisymmetric. No hypothesis.
+//      double input: Kahan's 2×2 determinant with explicit std::fma, relative error ≤ 2u
+//                    (Jeannerod, Louvet, Muller 2013), hence the exact sign. Hypothesis: every
+//                    non-zero sheared coordinate lies in [2^-430, 2^511] in magnitude (nothing
+//                    in the edge functions overflows or underflows).
+//    The paper's "recompute in double when an edge function is 0" is not needed: an edge
+//    function is 0 exactly when its exact value is.
+//  * No cracks: on a mesh whose triangles share vertices bitwise, a ray that crosses the
+//    sheared mesh at an edge or a vertex hits at least one of the triangles there, under
+//    -ffp-contract=fast and =off alike. With edges::closed it may hit several.
+//  * t is decided conservatively: a hit is kept when the exact t of the sheared triangle may
+//    lie in [tmin, tmax] (error bound rtri::bounds::watertight_t), and t is reported clamped to
+//    [tmin, tmax], always finite. u, v as in fast mode (weights of v1, v2); det > 0 is
+//    front-facing as in fast mode, so culling agrees.
+//  * Options: epsilon and absolute_epsilon are ignored (the det test is det ≠ 0 exactly; a
+//    threshold would reopen cracks at slivers); NaN or ±Inf input is a miss whatever
+//    reject_nonfinite says (it always reaches det or den); edges::unique is refused.
+//  * Cost: std::fma is one instruction with FMA hardware (-mfma, -march=x86-64-v3) and a
+//    library call without it: build with FMA for speed.
 // ============================================================================================
 #ifndef RTRI_HPP
 #define RTRI_HPP
@@ -287,8 +323,8 @@ template <class O>
 constexpr void check_options() noexcept {
   static_assert(std::is_base_of_v<defaults, O>,
                 "rtri: an Options type derives from rtri::defaults and overrides members");
-  static_assert(O::mode == mode::fast || O::mode == mode::exact,
-                "rtri: mode::watertight is not implemented yet (issue 4)");
+  static_assert(O::mode == mode::fast || O::mode == mode::exact || O::mode == mode::watertight,
+                "rtri: unknown mode");
   static_assert(O::edges == edges::closed || O::mode == mode::exact,
                 "rtri: edges::unique needs mode::exact: fast mode cannot count a crossing once");
 }
@@ -897,6 +933,158 @@ hit<T> exact_kernel(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1,
 
 }  // namespace detail
 
+// ---- mode::watertight (proofs/05-watertight.md) ---------------------------------------------
+namespace bounds {
+
+/// watertight_t: in mode::watertight, |t^ − t_K| ≤ watertight_t<T> · max|Z_i| / |D[kz]| as the
+/// kernel evaluates that bound (its own rounding included), where t^ is the computed t (in
+/// double), t_K the exact t of the sheared triangle (the kernel's rounded sheared vertices in
+/// exact arithmetic) and Z_i the translated vertex coordinates along kz. Type double for both T:
+/// the t test runs in double. float input: 10u + O(u^2); double input: 12u + O(u^2), u = 2^-53.
+/// proofs/05-watertight.md § 5.5 (Theorem T); proofs/gappa/watertight_t_float.g, _double.g.
+template <class T>
+using watertight_eval_t = double;  // the bound's type: double for both T
+template <class T>
+inline constexpr watertight_eval_t<T> watertight_t = 0.0;
+template <>
+inline constexpr double watertight_t<float> = 0x1.41p-50;
+template <>
+inline constexpr double watertight_t<double> = 0x1.81p-50;
+
+}  // namespace bounds
+
+namespace detail {
+
+/// The 2D edge function ax·by − ay·bx with its exact sign: 0 exactly when the exact value is 0
+/// (proofs/05-watertight.md § 5.2, Lemmas F and K).
+/// float: both products are exact in double; the result is the exact value rounded once: the
+/// same bits under any contraction, and bitwise antisymmetric (swapping a and b negates it).
+inline double wt_edge(float ax, float ay, float bx, float by) noexcept {
+  return static_cast<double>(ax) * static_cast<double>(by) -
+         static_cast<double>(ay) * static_cast<double>(bx);
+}
+/// double: Kahan's algorithm, w = ay·bx, e = w − ay·bx (exact, fma), f = fl(ax·by − w) (fma),
+/// result f + e. Relative error ≤ 2u without underflow/overflow (Jeannerod, Louvet, Muller,
+/// Math. Comp. 82, 2013), hence the exact sign. Every rounding is explicit: the product w feeds
+/// only fma, and f + e adds no product, so contraction has nothing to fuse.
+inline double wt_edge(double ax, double ay, double bx, double by) noexcept {
+  const double w = ay * bx;
+  const double e = std::fma(-ay, bx, w);
+  const double f = std::fma(ax, by, -w);
+  return f + e;
+}
+
+/// Watertight mode: returns the hit under Options O; see MODE WATERTIGHT in the header comment.
+/// One data-dependent early exit (mixed edge signs, most misses); the rest combines with `&`.
+template <class O, class T>
+hit<T> watertight_kernel(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1,
+                         const vec3<T>& v2) noexcept {
+  using W = double;  // the evaluation type of the edge functions, det and t
+  // epsilon, absolute_epsilon and reject_nonfinite change nothing here (MODE WATERTIGHT);
+  // reading them keeps -Wunused-const-variable quiet for the caller's option types.
+  static_cast<void>(O::epsilon);
+  static_cast<void>(O::absolute_epsilon);
+  static_cast<void>(O::reject_nonfinite);
+  const hit<T> miss{false, T(0), T(0), T(0)};
+  const vec3<T>& D = r.dir;
+  // Translate to the ray origin: one rounding each, so a shared vertex gives the same bits.
+  const vec3<T> a = sub(v0, r.origin), b = sub(v1, r.origin), c = sub(v2, r.origin);
+
+  // kz: the axis of the largest |D| component (ties and NaN: the later axis); kx, ky its cyclic
+  // successors, swapped when D[kz] < 0 so that (kx, ky, direction of travel) stays right-handed.
+  const T adx = std::fabs(D.x), ady = std::fabs(D.y), adz = std::fabs(D.z);
+  const bool zx = (adx > ady) & (adx > adz);   // kz = 0: (kx, ky) = (y, z)
+  const bool zy = !(adx > ady) & (ady > adz);  // kz = 1: (z, x); otherwise kz = 2: (x, y)
+  const T Dz = zx ? D.x : (zy ? D.y : D.z);
+  const bool swap = Dz < T(0);
+  auto pick = [&](const vec3<T>& v, T& x, T& y, T& z) {
+    const T p = zx ? v.y : (zy ? v.z : v.x);
+    const T q = zx ? v.z : (zy ? v.x : v.y);
+    x = swap ? q : p;
+    y = swap ? p : q;
+    z = zx ? v.x : (zy ? v.y : v.z);
+  };
+  T Dx, Dy, dz, ax, ay, az, bx, by, bz, cx, cy, cz;
+  pick(D, Dx, Dy, dz);
+  pick(a, ax, ay, az);
+  pick(b, bx, by, bz);
+  pick(c, cx, cy, cz);
+
+  // Shear. D[kz] = 0 only for D = 0, a miss (den = 0 below); 1 replaces it, so nothing divides
+  // by 0. Each sheared coordinate p − S·z is one explicit fma: a single rounding on every build,
+  // so a shared vertex gets the same sheared bits in every triangle.
+  const T dzs = Dz != T(0) ? Dz : T(1);
+  const T Sx = Dx / dzs, Sy = Dy / dzs;  // |Sx|, |Sy| <= 1
+  const T Ax = std::fma(-Sx, az, ax), Ay = std::fma(-Sy, az, ay);
+  const T Bx = std::fma(-Sx, bz, bx), By = std::fma(-Sy, bz, by);
+  const T Cx = std::fma(-Sx, cz, cx), Cy = std::fma(-Sy, cz, cy);
+
+  // Edge functions with exact signs: U (edge v1 v2) is the weight of v0, V of v1, Wt of v2.
+  const W U = wt_edge(Cx, Cy, Bx, By);   // Cx·By − Cy·Bx
+  const W V = wt_edge(Ax, Ay, Cx, Cy);   // Ax·Cy − Ay·Cx
+  const W Wt = wt_edge(Bx, By, Ax, Ay);  // Bx·Ay − By·Ax
+
+  // Closed triangle: mixed signs are a miss (a 0 goes with either sign). NaN passes this test
+  // and fails the det test below, whose comparisons are all false on NaN.
+  const bool neg = (U < W(0)) | (V < W(0)) | (Wt < W(0));
+  const bool pos = (U > W(0)) | (V > W(0)) | (Wt > W(0));
+  if (neg & pos) return miss;
+  // With equal signs the sum has the exact det's sign, and is 0 only when all three are.
+  const W det = (U + V) + Wt;
+  bool ok;
+  if constexpr (O::cull == cull::back) {
+    ok = det > W(0);  // front-facing only: det has the sign of fast mode's det
+  } else if constexpr (O::cull == cull::front) {
+    ok = det < W(0);
+  } else {
+    ok = (det > W(0)) | (det < W(0));
+  }
+  // den = 0 for D = 0; den ≥ 2^-447 for float input when det ≠ 0 and D ≠ 0; a subnormal den
+  // (double input, outside the hypothesis) is a miss, and so is an infinite one (an infinite D
+  // component). A rejected den is replaced by 1: nothing divides by zero.
+  const W den = det * static_cast<W>(Dz);
+  constexpr W wmax = std::numeric_limits<W>::max(), wmin = std::numeric_limits<W>::min();
+  const W adet = std::fabs(det), aden = std::fabs(den);
+  ok = ok & (adet <= wmax) & (aden >= wmin) & (aden <= wmax);
+  const W q = W(1) / (ok ? den : W(1));
+
+  // t = Tn / (det·Dz), Tn = U·Az + V·Bz + Wt·Cz: det times the hit point's kz coordinate.
+  // Explicit fma, like every sum of products here: the same t on every build and option set.
+  const W Az = az, Bz = bz, Cz = cz;
+  const W Tn = std::fma(Wt, Cz, std::fma(V, Bz, U * Az));
+  const W t = Tn * q;
+  // Conservative interval test: keep the hit when the exact t_K may lie in [tmin, tmax].
+  // E ≥ |t − t_K| (proofs/05-watertight.md § 5.5, Theorem T); t + E ≥ tmin is rounded
+  // monotonically, so no hit with t_K ≥ tmin is lost (likewise at tmax).
+  const W fa = std::fabs(Az), fb = std::fabs(Bz), fc = std::fabs(Cz);
+  const W fab = fa < fb ? fb : fa;
+  const W maxz = fab < fc ? fc : fab;
+  // E = cm·qd ≈ watertight_t · max|Z| / |Dz|, added to t by one fma (its product unrounded).
+  const W cm = bounds::watertight_t<T> * maxz, qd = std::fabs(q * det);
+  const W tmin = r.tmin, tmax = r.tmax;
+  const W t_hi = std::fma(cm, qd, t), t_lo = std::fma(-cm, qd, t);
+  ok = ok & (t_hi >= tmin) & (t_lo <= tmax) & (tmin <= tmax);
+  // The reported t: clamped to [tmin, tmax] (rounding to T keeps it there), and finite.
+  const T tr = static_cast<T>(t < tmin ? tmin : (t > tmax ? tmax : t));
+  constexpr T tmaxfinite = std::numeric_limits<T>::max();
+  const T atr = std::fabs(tr);
+  ok = ok & (atr <= tmaxfinite);
+
+  // No reject_nonfinite probe is needed: a NaN or ±Inf input coordinate always makes det or den
+  // NaN or infinite, which the tests above reject (proofs/05-watertight.md § 5.7), so
+  // NaN/Inf input is a miss whether reject_nonfinite is true or false.
+  if (!ok) return miss;
+  hit<T> h{true, tr, T(0), T(0)};
+  if constexpr (O::barycentrics) {
+    const W rdet = q * static_cast<W>(Dz);  // 1 / det
+    h.u = static_cast<T>(V * rdet);
+    h.v = static_cast<T>(Wt * rdet);
+  }
+  return h;
+}
+
+}  // namespace detail
+
 /// Returns the edges form {v0, v1 − v0, v2 − v0} of a triangle, for static geometry: the
 /// precomputed overload of intersect() then gives bitwise the same results, with three
 /// fewer subtractions per test.
@@ -935,6 +1123,8 @@ hit<T> intersect(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1, const ve
   detail::check_options<Options>();
   if constexpr (Options::mode == mode::exact) {
     return detail::exact_kernel<Options>(r, v0, v1, v2);
+  } else if constexpr (Options::mode == mode::watertight) {
+    return detail::watertight_kernel<Options>(r, v0, v1, v2);
   } else {
     return detail::fast_kernel<Options>(r, v0, detail::sub(v1, v0), detail::sub(v2, v0));
   }

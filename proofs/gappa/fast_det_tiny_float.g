@@ -24,13 +24,17 @@
 # roundings of thr (fl(c M) and fl(tau s2) may be subnormal, with absolute error up to lam/2), and
 # for the three contraction patterns
 #   thr0 = fl(fl(c M) + fl(tau s2)),  thr1 = fl(c M + fl(tau s2)),  thr2 = fl(fl(c M) + tau s2),
-# the goal thr_i - |Err| >= 0. Then |fl(det)| > thr implies sign(fl(det)) = sign(det) != 0, and
+# the goal thr_i - |Err| >= 0 (one goal: the conjunction over the three patterns). Then |fl(det)| > thr implies sign(fl(det)) = sign(det) != 0, and
 # det = 0 (zero-area triangle, ray in the plane) gives |fl(det)| <= thr: a miss.
 # The hint splits thr_i - |Err| into nonnegative pieces; the case split on c M and tau s2 at 2^-125
 # separates the relative (normal) and absolute (subnormal) rounding errors. Needed, by this
 # script: fast_det >= about 0x1.c000154p-22 (0x1.c00014p-22 is rejected, 0x1.c00016p-22 proven) and
 # fast_det_tiny >= about 1.25 lam (159/128 lam is rejected, 5/4 lam proven); 1.25 lam is not a
 # float: the smallest float above it is 2 lam, the header's.
+# Only fast_det and fast_det_tiny decide whether the goal is true; g, k1, k0 below appear only in
+# the hints (Gappa may also close parts of the goal by its own automatic splitting). The internal
+# precision is raised so that the hint constants KA, KX, K0 (differences of about 1e-30 relative)
+# are evaluated with their sign.
 #@-Eprecision=400
 @rnd = float<ieee_32, ne>;
 

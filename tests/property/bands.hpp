@@ -9,7 +9,8 @@
 //   so eight roundings (proofs/03-fast-mode.md, Theorem 3.2; `numerator_gamma` below).
 //   Decision bands — fast mode can disagree with the exact decision only if one of them holds:
 //     det band  |det| ≤ gamma(7)·A_d + thr_bound, thr_bound = 0 (epsilon::none),
-//               T(absolute_epsilon) (absolute), fast_det·(1 + gamma(7))·(1 + u_T)·A_d (relative)
+//               T(absolute_epsilon) (absolute), thr_rel of proofs/03 § 3.4 (relative: the relative
+//               part and the absolute underflow term fast_det_tiny·(‖e0‖₁ + 2))
 //     u band    |N_u| ≤ gamma(7)·A_u            v band  |N_v| ≤ gamma(7)·A_v
 //     w band    |det − N_u − N_v| ≤ gamma(7)·A_d + gamma(8)·(A_u + A_v)
 //     t band    |t − tmin| ≤ E_t or |t − tmax| ≤ E_t   (finite bounds only)
@@ -266,6 +267,22 @@ rational output_bound(char which, const rational& q, const rational& Aq, const r
   return e1 + unit_roundoff<T>() * (abs(q) + e1) + denorm_min<T>() / 2;
 }
 
+/// The largest threshold epsilon::relative can compute (proofs/03-fast-mode.md § 3.4, thr_rel):
+/// c·(1 + gamma(9))·A_d + (tau + c·λ)·(1 + gamma(7))·(‖e0‖₁ + 2) + (1 + u)·λ, with c = fast_det,
+/// tau = fast_det_tiny, λ the smallest subnormal and ‖e0‖₁ of the exact difference v1 − v0.
+template <class T>
+rational relative_threshold_bound(const tri_case<T>& c, const rtri_oracle::exact_terms& x) {
+  using rtri_oracle::to_rational;
+  const rational cd = to_rational(rtri::bounds::fast_det<T>);
+  const rational tau = to_rational(rtri::bounds::fast_det_tiny<T>);
+  const rational lambda = to_rational(std::numeric_limits<T>::denorm_min());
+  const rational e0_l1 = abs(to_rational(c.v1.x) - to_rational(c.v0.x)) +
+                         abs(to_rational(c.v1.y) - to_rational(c.v0.y)) +
+                         abs(to_rational(c.v1.z) - to_rational(c.v0.z));
+  return cd * (1 + gamma<T>(9)) * x.ad + (tau + cd * lambda) * (1 + gamma<T>(7)) * (e0_l1 + 2) +
+         (1 + unit_roundoff<T>()) * lambda;
+}
+
 template <class T>
 fast_bands<T> bands_of(const tri_case<T>& c, const rtri_oracle::exact_terms& x, double absolute_epsilon) {
   fast_bands<T> b;
@@ -274,7 +291,7 @@ fast_bands<T> bands_of(const tri_case<T>& c, const rtri_oracle::exact_terms& x, 
   const rational adet = abs(x.det);
   const rational thr_bound[3] = {
       rational(0), rtri_oracle::to_rational(static_cast<T>(absolute_epsilon)),
-      rtri_oracle::to_rational(rtri::bounds::fast_det<T>) * (1 + g7) * (1 + u) * x.ad};
+      relative_threshold_bound<T>(c, x)};
   for (int e = 0; e < 3; ++e) b.det[e] = adet <= err_d + thr_bound[e];
   b.u = abs(x.nu) <= g7 * x.au;
   b.v = abs(x.nv) <= g7 * x.av;

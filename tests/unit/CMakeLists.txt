@@ -8,6 +8,13 @@ target_include_directories(exact_mode_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/.
 target_link_libraries(exact_mode_test PRIVATE rtri::rtri rtri_warnings GTest::gtest_main)
 gtest_discover_tests(exact_mode_test TEST_PREFIX unit.)
 
+# mode::watertight: Boost.Multiprecision (headers only) is the exact-sign reference of two tests.
+find_package(Boost REQUIRED)
+add_executable(watertight_test watertight_test.cpp)
+target_include_directories(watertight_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+target_link_libraries(watertight_test PRIVATE rtri::rtri rtri_warnings GTest::gtest_main Boost::headers)
+gtest_discover_tests(watertight_test TEST_PREFIX unit. DISCOVERY_TIMEOUT 60)
+
 # Compile-time contracts: each of these translation units must be refused by the compiler with
 # the header's own message (a refusal for any other reason does not match the expression).
 set(_rtri_cc ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -I${PROJECT_SOURCE_DIR}/src)
@@ -33,11 +40,11 @@ add_test(NAME compile.fast_math_opt_in_compiles
           ${CMAKE_CURRENT_SOURCE_DIR}/compile/include_only.cpp)
 add_test(NAME compile.plain_build_compiles
   COMMAND ${_rtri_cc} -Wall -Wextra -Wpedantic -Werror ${CMAKE_CURRENT_SOURCE_DIR}/compile/include_only.cpp)
-add_test(NAME compile.unimplemented_mode_is_refused
-  COMMAND ${_rtri_cc} ${CMAKE_CURRENT_SOURCE_DIR}/compile/select_watertight.cpp)
-set_tests_properties(compile.unimplemented_mode_is_refused PROPERTIES
-  PASS_REGULAR_EXPRESSION "mode::watertight is not implemented yet")
 add_test(NAME compile.options_must_derive_from_defaults
   COMMAND ${_rtri_cc} ${CMAKE_CURRENT_SOURCE_DIR}/compile/not_derived.cpp)
 set_tests_properties(compile.options_must_derive_from_defaults PROPERTIES
   PASS_REGULAR_EXPRESSION "an Options type derives from rtri::defaults")
+add_test(NAME compile.watertight_precomputed_is_refused
+  COMMAND ${_rtri_cc} ${CMAKE_CURRENT_SOURCE_DIR}/compile/watertight_precomputed.cpp)
+set_tests_properties(compile.watertight_precomputed_is_refused PROPERTIES
+  PASS_REGULAR_EXPRESSION "the precomputed triangle form is for mode::fast")

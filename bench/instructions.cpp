@@ -1,0 +1,56 @@
+// One kernel over N cases of one family, for valgrind --tool=callgrind (bench/instructions.sh):
+// instruction counts are repeatable whatever else the machine does, unlike times.
+//   instructions <family> <float|double> <fast|exact> [N]
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "generators.hpp"
+#include "rtri.hpp"
+
+namespace {
+struct exact : rtri::defaults {
+  static constexpr rtri::mode mode = rtri::mode::exact;
+};
+
+template <class O, class T>
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+long run_kernel(const std::vector<rtri_test::tri_case<T>>& cs) {
+  long hits = 0;
+  for (const auto& c : cs) {
+    const rtri::hit<T> h = rtri::intersect<O>(c.r, c.v0, c.v1, c.v2);
+    hits += h.hit;
+    volatile T sink = h.t + h.u + h.v;
+    (void)sink;
+  }
+  return hits;
+}
+
+template <class T>
+int run(const char* family, const char* kernel, std::size_t n) {
+  for (const auto& f : rtri_test::families<T>()) {
+    if (std::strcmp(f.name, family) != 0) continue;
+    const auto cs = rtri_test::sample(f, n, 20261213);
+    const long hits = std::strcmp(kernel, "exact") == 0 ? run_kernel<exact>(cs)
+                                                        : run_kernel<rtri::defaults>(cs);
+    std::printf("%s %s %s: %zu cases, %ld hits\n", family, rtri_test::precision_name<T>(), kernel,
+                n, hits);
+    return 0;
+  }
+  std::fprintf(stderr, "unknown family %s\n", family);
+  return 2;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 4) {
+    std::fprintf(stderr, "usage: instructions <family> <float|double> <fast|exact> [N]\n");
+    return 2;
+  }
+  const std::size_t n = argc > 4 ? std::strtoul(argv[4], nullptr, 10) : 20000;
+  return std::strcmp(argv[2], "double") == 0 ? run<double>(argv[1], argv[3], n)
+                                             : run<float>(argv[1], argv[3], n);
+}
