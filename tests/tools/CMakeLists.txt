@@ -17,7 +17,10 @@ else()
   set(_rtri_contract_on -ffp-contract=fast)  # AArch64 and others: FMA is in the base ISA
 endif()
 set(_rtri_contract_off -ffp-contract=off)
-set(_rtri_fast_math -ffast-math -DRTRI_ALLOW_FAST_MATH)
+# The -ffast-math unit shows on purpose what the compiler does once NaN "cannot" happen: with the
+# NaN tests folded away it divides by a zero det, which the sanitize preset would report; that
+# division is the demonstrated failure, so this one unit is built without that check.
+set(_rtri_fast_math -ffast-math -DRTRI_ALLOW_FAST_MATH -fno-sanitize=float-divide-by-zero)
 set_source_files_properties(mt_contract_on.cpp PROPERTIES COMPILE_OPTIONS "${_rtri_contract_on}")
 set_source_files_properties(mt_contract_off.cpp PROPERTIES COMPILE_OPTIONS "${_rtri_contract_off}")
 set_source_files_properties(fast_math_tu.cpp PROPERTIES COMPILE_OPTIONS "${_rtri_fast_math}")
