@@ -1115,7 +1115,8 @@ hit<T> intersect(const ray<T>& r, const triangle<T>& tri) noexcept {
 
 /// Returns whether the ray r meets the triangle (v0, v1, v2), under Options, and on a hit the
 /// ray parameter t and the weights u (of v1) and v (of v2). In fast mode bitwise the same as
-/// intersect(r, precompute(v0, v1, v2)).
+/// intersect(r, precompute(v0, v1, v2)) (the same operations; with -ffp-contract=fast a compiler
+/// may fuse them into FMAs differently at two call sites, within the same error bounds).
 template <class Options = defaults, class T>
 hit<T> intersect(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1, const vec3<T>& v2) noexcept {
   static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>,

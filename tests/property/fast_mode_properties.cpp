@@ -439,6 +439,27 @@ struct SwappingV1AndV2NegatesDetAndSwapsUV {
 /// Scaling every coordinate by 2^k (tmin, tmax unchanged) leaves the result bitwise unchanged
 /// under epsilon::none and epsilon::relative, where the scaling is exact and nothing overflows or
 /// underflows in either case. (epsilon::absolute is not scale invariant, by design.)
+/// Whether the compiler may fuse a*b + c into an FMA here (hardware FMA available). Then two
+/// inlined copies of the same kernel may be contracted differently (Clang -O3
+/// -ffp-contract=fast does), so bitwise-equality claims between two call sites hold only where
+/// the decision is certified; the difference is counted, and the decision must still agree
+/// outside the bands.
+#if defined(__FP_FAST_FMA) || defined(__FP_FAST_FMAF) || defined(__FMA__) || defined(__ARM_FEATURE_FMA)
+constexpr bool fma_build = true;
+#else
+constexpr bool fma_build = false;
+#endif
+
+/// Tolerates a difference between two call sites of the same kernel on an FMA build when the
+/// case's decision is not certified or the decisions agree.
+template <class K, class O, class T>
+bool contraction_explains(const tri_case<T>& c, const rtri::hit<T>& a, const rtri::hit<T>& b) {
+  if (!fma_build) return false;
+  if (a.hit == b.hit) return true;
+  const auto s = rtri_oracle::solve(c.r, c.v0, c.v1, c.v2);
+  return !K::decision_certain(K::analyse(c, s), O::epsilon);
+}
+
 template <class K, class T>
 struct ScalingByAPowerOfTwoLeavesTheDecisionUnchanged {
   static constexpr const char* name = "ScalingByAPowerOfTwoLeavesTheDecisionUnchanged";
@@ -474,7 +495,9 @@ struct ScalingByAPowerOfTwoLeavesTheDecisionUnchanged {
       if constexpr (O::epsilon != rtri::epsilon::absolute) {
         const rtri::hit<T> h = K::template intersect<O>(c);
         const rtri::hit<T> h2 = K::template intersect<O>(d);
-        if (!same(h, h2)) {
+        if (!same(h, h2) && contraction_explains<K, O>(c, h, h2)) {
+          n.add("contracted differently at the two call sites (FMA build)");
+        } else if (!same(h, h2)) {
           RC_LOG() << "options: " << options_name<O>() << "\nkernel: " << show(h)
                    << "\nscaled: " << show(h2) << "\n";
           RC_FAIL("scaling by a power of two changed the result");
@@ -576,7 +599,9 @@ struct PrecomputedTriangleGivesBitwiseTheSameResult {
       const rtri::hit<T> h = K::template intersect<O>(c);
       const rtri::hit<T> hp = K::template intersect_precomputed<O>(c);
       n.add("calls");
-      if (!same(h, hp)) {
+      if (!same(h, hp) && contraction_explains<K, O>(c, h, hp)) {
+        n.add("contracted differently at the two call sites (FMA build)");
+      } else if (!same(h, hp)) {
         RC_LOG() << "options: " << options_name<O>() << "\nvertices: " << show(h)
                  << "\nprecomputed: " << show(hp) << "\n";
         RC_FAIL("the precomputed triangle gave a different result");
