@@ -27,7 +27,7 @@
 //
 //    rtri::intersect<Options>(ray, v0, v1, v2)   -> hit<T>   /// the test on three vertices
 //    rtri::intersect<Options>(ray, triangle)     -> hit<T>   /// the same test, edges precomputed:
-//                                                            /// bitwise the same result (fast mode)
+//                                                            /// the same operations (fast mode)
 //    rtri::precompute(v0, v1, v2)                -> triangle<T>
 //    rtri::terms_of(ray, v0, v1, v2)             -> terms<T> /// every intermediate of the solve
 //
@@ -1086,7 +1086,7 @@ hit<T> watertight_kernel(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1,
 }  // namespace detail
 
 /// Returns the edges form {v0, v1 − v0, v2 − v0} of a triangle, for static geometry: the
-/// precomputed overload of intersect() then gives bitwise the same results, with three
+/// precomputed overload of intersect() then runs the same operations (bitwise the same results unless FMA contraction differs between call sites), with three
 /// fewer subtractions per test.
 template <class T>
 constexpr triangle<T> precompute(const vec3<T>& v0, const vec3<T>& v1, const vec3<T>& v2) noexcept {
