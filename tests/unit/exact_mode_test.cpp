@@ -11,11 +11,15 @@
 #include <vector>
 
 #include "rtri.hpp"
+#include "inputs.hpp"
 #include "show.hpp"
 
 namespace {
 
+using rtri_test::PrecisionName;
 using rtri_test::show;
+using rtri_test::slot;
+using rtri_test::specials;
 using rtri_test::show_case;
 
 template <class T>
@@ -40,12 +44,6 @@ struct exact_no_bary : exact {
 template <class T>
 class ExactMode : public ::testing::Test {};
 using Precisions = ::testing::Types<float, double>;
-struct PrecisionName {
-  template <class T>
-  static std::string GetName(int) {
-    return sizeof(T) == sizeof(float) ? "float" : "double";
-  }
-};
 TYPED_TEST_SUITE(ExactMode, Precisions, PrecisionName);
 
 // The fast filter and the exact path must give bitwise the same answer.

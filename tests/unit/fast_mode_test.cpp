@@ -8,11 +8,15 @@
 #include <vector>
 
 #include "rtri.hpp"
+#include "inputs.hpp"
 #include "show.hpp"
 
 namespace {
 
+using rtri_test::PrecisionName;
 using rtri_test::show;
+using rtri_test::slot;
+using rtri_test::specials;
 using rtri_test::show_case;
 
 template <class T>
@@ -47,12 +51,6 @@ void expect_vec(const V<T>& got, T x, T y, T z) {
 template <class T>
 class FastMode : public ::testing::Test {};
 using Precisions = ::testing::Types<float, double>;
-struct PrecisionName {
-  template <class T>
-  static std::string GetName(int) {
-    return sizeof(T) == sizeof(float) ? "float" : "double";
-  }
-};
 TYPED_TEST_SUITE(FastMode, Precisions, PrecisionName);
 
 // ---- The worked example --------------------------------------------------------------------
@@ -332,11 +330,6 @@ TYPED_TEST(FastMode, AMissReportsZeros) {
 
 // ---- Bad input -----------------------------------------------------------------------------
 
-template <class T>
-std::vector<T> specials() {
-  return {std::numeric_limits<T>::quiet_NaN(), -std::numeric_limits<T>::quiet_NaN(),
-          std::numeric_limits<T>::infinity(), -std::numeric_limits<T>::infinity()};
-}
 
 struct lean : rtri::defaults {
   static constexpr rtri::epsilon epsilon = rtri::epsilon::none;
@@ -358,12 +351,6 @@ void for_each_options(F&& f) {
   f(lean{}, "lean");
 }
 
-template <class T>
-T& slot(rtri::ray<T>& r, V<T>& v0, V<T>& v1, V<T>& v2, int i) {
-  V<T>* vs[] = {&r.origin, &r.dir, &v0, &v1, &v2};
-  V<T>& v = *vs[i / 3];
-  return i % 3 == 0 ? v.x : (i % 3 == 1 ? v.y : v.z);
-}
 
 TYPED_TEST(FastMode, NaNOrInfInAnyCoordinateIsAMiss) {
   using T = TypeParam;

@@ -27,11 +27,15 @@
 
 #include "meshes.hpp"
 #include "rtri.hpp"
+#include "inputs.hpp"
 #include "show.hpp"
 
 namespace {
 
+using rtri_test::PrecisionName;
 using rtri_test::show;
+using rtri_test::slot;
+using rtri_test::specials;
 using rtri_test::show_case;
 
 template <class T>
@@ -68,12 +72,6 @@ struct wt_lean : wt {
 template <class T>
 class Watertight : public ::testing::Test {};
 using Precisions = ::testing::Types<float, double>;
-struct PrecisionName {
-  template <class T>
-  static std::string GetName(int) {
-    return sizeof(T) == sizeof(float) ? "float" : "double";
-  }
-};
 TYPED_TEST_SUITE(Watertight, Precisions, PrecisionName);
 
 // The worked example: S = (2,1,1), D = (2,1,0), v0 = (5,-2,3), e0 = (-1,6,-1), e1 = (1,2,-5).
@@ -457,11 +455,6 @@ TYPED_TEST(Watertight, AMissReportsZeros) {
 
 // ---- Bad input --------------------------------------------------------------------------------
 
-template <class T>
-std::vector<T> specials() {
-  return {std::numeric_limits<T>::quiet_NaN(), -std::numeric_limits<T>::quiet_NaN(),
-          std::numeric_limits<T>::infinity(), -std::numeric_limits<T>::infinity()};
-}
 
 template <class F>
 void for_each_options(F&& f) {
@@ -473,12 +466,6 @@ void for_each_options(F&& f) {
   f(wt_lean{}, "lean");
 }
 
-template <class T>
-T& slot(rtri::ray<T>& r, V<T>& v0, V<T>& v1, V<T>& v2, int i) {
-  V<T>* vs[] = {&r.origin, &r.dir, &v0, &v1, &v2};
-  V<T>& v = *vs[i / 3];
-  return i % 3 == 0 ? v.x : (i % 3 == 1 ? v.y : v.z);
-}
 
 TYPED_TEST(Watertight, NaNOrInfInAnyCoordinateIsAMissEvenWithoutRejectNonfinite) {
   using T = TypeParam;
