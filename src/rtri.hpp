@@ -367,13 +367,15 @@ RTRI_INLINE hit<T> fast_kernel(const ray<T>& r, const vec3<T>& v0, const vec3<T>
     // thr = fl(a + fl(fast_det_tiny·s2)). When a ≥ thr_shortcut_a and s2 < thr_shortcut_s2 the
     // second term is below a quarter of an ulp of a, so the sum rounds to a: the shortcut gives
     // the same bits (proofs/03-fast-mode.md § 3.3′, "Evaluation"). It is not a speed trick of
-    // convenience: fast_det_tiny·s2 is subnormal, and an operation with a subnormal result costs
-    // about a hundred cycles on common x86 cores, which more than doubled the time per test.
-    if (a >= thr_shortcut_a<T> && s2 < thr_shortcut_s2<T>) {
-      thr = a;
-    } else {
-      thr = a + bounds::fast_det_tiny<T> * s2;
-    }
+    // convenience: fast_det_tiny is subnormal and so is its product with s2, and an operation
+    // with a subnormal operand or result costs about a hundred cycles on common x86 cores (the
+    // full sum more than doubled the time per test). The shortcut selects the factor, 0 or
+    // fast_det_tiny, rather than the result: a compiler may evaluate both arms of a select, and
+    // Clang did, computing the subnormal product on every call (fast float 26 ns per test
+    // instead of 9); with the factor selected, the shortcut's arm multiplies by 0.
+    const bool shortcut = (a >= thr_shortcut_a<T>) & (s2 < thr_shortcut_s2<T>);
+    const T tau = shortcut ? T(0) : bounds::fast_det_tiny<T>;
+    thr = a + tau * s2;
   }
   bool ok;
   if constexpr (O::cull == cull::back) {
@@ -387,10 +389,10 @@ RTRI_INLINE hit<T> fast_kernel(const ray<T>& r, const vec3<T>& v0, const vec3<T>
   // Edge tests on the numerators, after making det positive (negation is exact):
   //   u ≥ 0  ⇔  nu·sign(det) ≥ 0,   v ≥ 0 likewise,   u + v ≤ 1  ⇔  (nu + nv)·sign(det) ≤ |det|.
   // Deciding before the division keeps underflow of u and v out of the decision.
-  const bool neg = k.det < T(0);
-  const T adet = neg ? -k.det : k.det;
-  const T au = neg ? -k.nu : k.nu;
-  const T av = neg ? -k.nv : k.nv;
+  const T sgn = std::copysign(T(1), k.det);  // ±1; multiplying by it is exact
+  const T adet = k.det * sgn;
+  const T au = k.nu * sgn;
+  const T av = k.nv * sgn;
   // A finite |det| bounds au + av, so u and v are finite too; an overflowed det would let
   // inf ≤ inf through.
   ok = ok & (au >= T(0)) & (av >= T(0)) & (au + av <= adet) &
@@ -979,8 +981,11 @@ RTRI_INLINE hit<float> exact_kernel_float(const ray<float>& r, const vec3<float>
 
   // Signs relative to det (an exact negation): x is certified positive when xs > B, negative
   // when xs < −B; det is certified when |det| > Bd.
-  const bool neg = k.det < W(0);
-  const W sgn = neg ? W(-1) : W(1);  // multiplying by ±1 is exact
+  // sgn = ±1 from det's sign bit (copysign, no compare-and-select that a compiler could turn
+  // into an unpredictable branch); multiplying by it is exact. det = −0 gives −1: harmless, a
+  // zero det is never certified (adet > Bd fails).
+  const W sgn = std::copysign(W(1), k.det);
+  const bool neg = sgn < W(0);
   const W adet = k.det * sgn, su = k.nu * sgn, sv = k.nv * sgn, sw = nw * sgn;
   bool side = true;  // the culling side, meaningful when det is certified
   if constexpr (O::cull == cull::back) side = !neg;
@@ -989,6 +994,12 @@ RTRI_INLINE hit<float> exact_kernel_float(const ray<float>& r, const vec3<float>
   const bool edges_in = (su > Bu) & (sv > Bv) & (sw > Bw);
   // x < −B as x + B < 0: a rounded sum has the sign of the exact one.
   const bool edges_out = (su + Bu < W(0)) | (sv + Bv < W(0)) | (sw + Bw < W(0));
+  const hit<float> miss{false, 0.0f, 0.0f, 0.0f};
+  // Most misses are decided here, before the division and the output enclosures: a certified
+  // det on the wrong side or a certified edge sign out (§ 6.2). Returning early skips the rest
+  // of the work for them; it is a data-dependent branch, but measured on the typical family it
+  // costs less than the work it skips (docs/robustness.md § 1.2).
+  if (cd & ((!side) | edges_out)) return miss;
 
   // Quotients q = n/det with the enclosure [fl(q − E), fl(q + E)] of the exact value, valid
   // when det's relative error is at most 2^-10 (det_well; proofs/06-exact.md § 6.3, Theorem R;
@@ -1022,13 +1033,13 @@ RTRI_INLINE hit<float> exact_kernel_float(const ray<float>& r, const vec3<float>
   const bool t_in = (te.lo >= tmin) & (te.hi <= tmax);
   const bool t_out = (te.hi < tmin) | (te.lo > tmax);
 
-  // A miss is certain when det is certified and the culling side, a certified edge sign or the
-  // certified position of t is wrong; a hit is certain when every
-  // member is certified true. Neither: the exact path decides (rare, so this one branch is
-  // predictable; branching on each outcome would not be).
-  const bool certain_miss = cd & ((!side) | edges_out | (det_well & t_out));
+  // The certain miss of § 6.2 is cd & (!side | edges_out | (det_well & t_out)); its first two
+  // members returned above, so what is left is a certified t outside the interval (det_well
+  // implies cd). A hit is certain when every member is certified true. Neither: the exact path
+  // decides (rare, so that branch is predictable).
   const bool certain_hit = det_well & side & edges_in & t_in;
-  if (!(certain_miss | certain_hit)) return exact_slow<O>(r, v0, v1, v2);
+  if (det_well & t_out) return miss;
+  if (!certain_hit) return exact_slow<O>(r, v0, v1, v2);
 
   float t = 0, u = 0, v = 0;
   bool ok = rounded(te, t);
@@ -1036,9 +1047,9 @@ RTRI_INLINE hit<float> exact_kernel_float(const ray<float>& r, const vec3<float>
     ok = ok & rounded(enclose(k.nu, Bu), u);
     ok = ok & rounded(enclose(k.nv, Bv), v);
   }
-  if (certain_hit & !ok) return exact_slow<O>(r, v0, v1, v2);
+  if (!ok) return exact_slow<O>(r, v0, v1, v2);  // a rounding not certified
   // An exact t beyond float's range rounds to ±inf: a miss (only with tmax = +inf or tmin = −inf).
-  const bool h = certain_hit & (std::fabs(t) <= std::numeric_limits<float>::max());
+  const bool h = std::fabs(t) <= std::numeric_limits<float>::max();
   return hit<float>{h, h ? t : 0.0f, h ? u : 0.0f, h ? v : 0.0f};
 }
 
@@ -1157,7 +1168,7 @@ inline double wt_edge(double ax, double ay, double bx, double by) noexcept {
 /// Watertight mode: returns the hit under Options O; see MODE WATERTIGHT in the header comment.
 /// One data-dependent early exit (mixed edge signs, most misses); the rest combines with `&`.
 template <class O, class T>
-hit<T> watertight_kernel(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1,
+RTRI_INLINE hit<T> watertight_kernel(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1,
                          const vec3<T>& v2) noexcept {
   using W = double;  // the evaluation type of the edge functions, det and t
   // epsilon, absolute_epsilon and reject_nonfinite change nothing here (MODE WATERTIGHT);
@@ -1175,29 +1186,32 @@ hit<T> watertight_kernel(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1,
   const T adx = std::fabs(D.x), ady = std::fabs(D.y), adz = std::fabs(D.z);
   const bool zx = (adx > ady) & (adx > adz);   // kz = 0: (kx, ky) = (y, z)
   const bool zy = !(adx > ady) & (ady > adz);  // kz = 1: (z, x); otherwise kz = 2: (x, y)
-  const T Dz = zx ? D.x : (zy ? D.y : D.z);
-  const bool swap = Dz < T(0);
-  auto pick = [&](const vec3<T>& v, T& x, T& y, T& z) {
-    const T p = zx ? v.y : (zy ? v.z : v.x);
-    const T q = zx ? v.z : (zy ? v.x : v.y);
-    x = swap ? q : p;
-    y = swap ? p : q;
+  // (p, q, z): the cyclic order (kx, ky, kz) before the swap, which is applied to the sheared
+  // coordinates (the same values: the shear acts on each of kx, ky alone), so that the
+  // divisions below need not wait for the sign of D[kz].
+  auto pick = [&](const vec3<T>& v, T& p, T& q, T& z) {
+    p = zx ? v.y : (zy ? v.z : v.x);
+    q = zx ? v.z : (zy ? v.x : v.y);
     z = zx ? v.x : (zy ? v.y : v.z);
   };
-  T Dx, Dy, dz, ax, ay, az, bx, by, bz, cx, cy, cz;
-  pick(D, Dx, Dy, dz);
-  pick(a, ax, ay, az);
-  pick(b, bx, by, bz);
-  pick(c, cx, cy, cz);
-
+  T Dp, Dq, Dz, ap, aq, az, bp, bq, bz, cp, cq, cz;
+  pick(D, Dp, Dq, Dz);
+  pick(a, ap, aq, az);
+  pick(b, bp, bq, bz);
+  pick(c, cp, cq, cz);
+  const bool swap = Dz < T(0);
   // Shear. D[kz] = 0 only for D = 0, a miss (den = 0 below); 1 replaces it, so nothing divides
-  // by 0. Each sheared coordinate p − S·z is one explicit fma: a single rounding on every build,
-  // so a shared vertex gets the same sheared bits in every triangle.
+  // by 0.
   const T dzs = Dz != T(0) ? Dz : T(1);
-  const T Sx = Dx / dzs, Sy = Dy / dzs;  // |Sx|, |Sy| <= 1
-  const T Ax = std::fma(-Sx, az, ax), Ay = std::fma(-Sy, az, ay);
-  const T Bx = std::fma(-Sx, bz, bx), By = std::fma(-Sy, bz, by);
-  const T Cx = std::fma(-Sx, cz, cx), Cy = std::fma(-Sy, cz, cy);
+  const T Sp = Dp / dzs, Sq = Dq / dzs;  // |Sp|, |Sq| <= 1
+  // Each sheared coordinate p − S·z is one explicit fma: a single rounding on every build,
+  // so a shared vertex gets the same sheared bits in every triangle.
+  const T Ap = std::fma(-Sp, az, ap), Aq = std::fma(-Sq, az, aq);
+  const T Bp = std::fma(-Sp, bz, bp), Bq = std::fma(-Sq, bz, bq);
+  const T Cp = std::fma(-Sp, cz, cp), Cq = std::fma(-Sq, cz, cq);
+  const T Ax = swap ? Aq : Ap, Ay = swap ? Ap : Aq;
+  const T Bx = swap ? Bq : Bp, By = swap ? Bp : Bq;
+  const T Cx = swap ? Cq : Cp, Cy = swap ? Cp : Cq;
 
   // Edge functions with exact signs: U (edge v1 v2) is the weight of v0, V of v1, Wt of v2.
   const W U = wt_edge(Cx, Cy, Bx, By);   // Cx·By − Cy·Bx

@@ -8,6 +8,12 @@ target_include_directories(exact_mode_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/.
 target_link_libraries(exact_mode_test PRIVATE rtri::rtri rtri_warnings GTest::gtest_main)
 gtest_discover_tests(exact_mode_test TEST_PREFIX unit.)
 
+# Subnormal operands in the hot path (MXCSR flags): a speed hazard caught without a clock.
+add_executable(subnormal_hazard_test subnormal_hazard_test.cpp)
+target_include_directories(subnormal_hazard_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+target_link_libraries(subnormal_hazard_test PRIVATE rtri::rtri rtri_warnings GTest::gtest_main)
+gtest_discover_tests(subnormal_hazard_test TEST_PREFIX unit.)
+
 # mode::watertight: Boost.Multiprecision (headers only) is the exact-sign reference of two tests.
 find_package(Boost REQUIRED)
 add_executable(watertight_test watertight_test.cpp)
