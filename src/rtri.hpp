@@ -1081,7 +1081,18 @@ RTRI_INLINE hit<double> exact_kernel_double(const ray<double>& r, const vec3<dou
   const W mD = maxabs(D), m0 = maxabs(e0), m1 = maxabs(e1), mb = maxabs(k.b);
   const W p1 = mD * m1, p2 = mb * m0;
   const W Md = m0 * p1, Mu = mb * p1, Mv = mD * p2, Mt = m1 * p2;
-  const W tiny = 0x1p-1067 * (((mD + m0) + (m1 + mb)) + W(1));
+  // tiny = 2^-1067·Σ, Σ = m_D + m_0 + m_1 + m_b + 1: the underflow term. Where every M·exact_filter
+  // is at least 2^-900 and Σ < 2^100, the constants' relative slack alone covers every underflow
+  // error (at most 2^-972 against at least 2^-904; proofs/06-exact.md § 6.1.7, "Evaluation"),
+  // and the term is left out: its factor is selected, 0 or 2^-1067, because 2^-1067 is subnormal
+  // and an operation with a subnormal operand costs about a hundred cycles (a select of the
+  // result would let a compiler form the product anyway, as Clang did in fast mode).
+  const W sigma = ((mD + m0) + (m1 + mb)) + W(1);
+  // (A NaN M may drop out of this minimum; its own bound is then NaN and certifies nothing.)
+  auto lesser = [](W x, W y) { return x < y ? x : y; };
+  const W Mlo = lesser(lesser(Md, Mu), lesser(Mv, Mt));
+  const bool no_tiny = (bounds::exact_filter * Mlo >= 0x1p-900) & (sigma < 0x1p100);
+  const W tiny = (no_tiny ? W(0) : W(0x1p-1067)) * sigma;
   const W Bd = bounds::exact_filter * Md + tiny;
   const W Bu = bounds::exact_filter * Mu + tiny;
   const W Bv = bounds::exact_filter * Mv + tiny;

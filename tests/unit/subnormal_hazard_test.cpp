@@ -10,8 +10,8 @@
 // require both flags to be clear afterwards. They are about the generated code, so they run in
 // every preset, GCC and Clang, at every optimisation level.
 //
-// Not claimed: exact mode on double input, whose filter adds an underflow term of about 2^-1067
-// on every call (docs/robustness.md § 1.2 lists it as open work).
+// Exact mode on double input used to add an underflow term of about 2^-1067·Σ on every call; it
+// is now left out where the constants' slack covers it (proofs/06-exact.md § 6.1.7).
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -145,10 +145,9 @@ TYPED_TEST(SubnormalHazard, WatertightModeTouchesNoSubnormalOnUnitScaleInput) {
   expect_no_hazard<watertight, TypeParam>("watertight");
 }
 
-// Float input only (see the top of the file).
-TEST(SubnormalHazardFloat, ExactModeTouchesNoSubnormalOnUnitScaleInput) {
-  expect_no_hazard<exact, float>("exact");
-  expect_no_hazard<exact_unique, float>("exact, edges::unique");
+TYPED_TEST(SubnormalHazard, ExactModeTouchesNoSubnormalOnUnitScaleInput) {
+  expect_no_hazard<exact, TypeParam>("exact");
+  expect_no_hazard<exact_unique, TypeParam>("exact, edges::unique");
 }
 
 }  // namespace
