@@ -50,6 +50,7 @@ static long g_fallbacks = 0;
 #include <string>
 #include <vector>
 
+#include "../../tests/support/compiler_name.hpp"
 #include "contenders.hpp"
 #include "generators.hpp"
 #include "rtri.hpp"
@@ -471,15 +472,7 @@ std::string read_first_line(const char* path, const char* key) {
   return "unknown";
 }
 
-std::string compiler() {
-#if defined(__clang__)
-  return std::string("Clang ") + __clang_version__;
-#elif defined(__GNUC__)
-  return std::string("GCC ") + __VERSION__;
-#else
-  return "unknown compiler";
-#endif
-}
+std::string compiler() { return rtri_test::compiler_name(); }
 
 struct report_data {
   std::vector<score> scores;

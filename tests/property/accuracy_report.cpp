@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/compiler_name.hpp"
 #include "bands.hpp"
 #include "generators.hpp"
 #include "kernels.hpp"
@@ -144,15 +145,7 @@ void table(std::ostream& os, std::size_t n, std::uint64_t seed) {
   }
 }
 
-std::string compiler() {
-#if defined(__clang__)
-  return std::string("Clang ") + __clang_version__;
-#elif defined(__GNUC__)
-  return std::string("GCC ") + __VERSION__;
-#else
-  return "unknown compiler";
-#endif
-}
+std::string compiler() { return rtri_test::compiler_name(); }
 
 int usage(const char* argv0) {
   std::cerr << "usage: " << argv0 << " [--cases N] [--seed S] [--out FILE]\n";

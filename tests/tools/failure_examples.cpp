@@ -36,6 +36,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/compiler_name.hpp"
 #include "bands.hpp"
 #include "generators.hpp"
 #include "rtri.hpp"
@@ -766,15 +767,7 @@ std::string explain_fast_math_hit(const tri_case<T>& c) {
 
 // ---- The report --------------------------------------------------------------------------------
 
-std::string compiler() {
-#if defined(__clang__)
-  return std::string("Clang ") + __clang_version__;
-#elif defined(__GNUC__)
-  return std::string("GCC ") + __VERSION__;
-#else
-  return "unknown compiler";
-#endif
-}
+std::string compiler() { return rtri_test::compiler_name(); }
 
 bool cpu_has_fma() {
 #if defined(__x86_64__) || defined(__i386__)
