@@ -1104,10 +1104,11 @@ RTRI_INLINE hit<double> exact_kernel_double(const ray<double>& r, const vec3<dou
   // Signs relative to det, by an exact negation, as in exact_kernel_float. An inactive interval
   // end is +inf: certified positive. An overflowed value (±inf, NaN) must certify nothing: NaN
   // fails every comparison, and the probe catches ±inf.
-  const bool neg = k.det < W(0);
-  const W adet = neg ? -k.det : k.det;
-  const W su = neg ? -k.nu : k.nu, sv = neg ? -k.nv : k.nv, sw = neg ? -nw : nw;
-  const W smin = lower ? (neg ? -gmin : gmin) : inf, smax = upper ? (neg ? -gmax : gmax) : inf;
+  const W sgn = std::copysign(W(1), k.det);  // as in exact_kernel_float
+  const bool neg = sgn < W(0);
+  const W adet = k.det * sgn;
+  const W su = k.nu * sgn, sv = k.nv * sgn, sw = nw * sgn;
+  const W smin = lower ? gmin * sgn : inf, smax = upper ? gmax * sgn : inf;
   const W probe = ((k.det - k.det) + (k.nu - k.nu)) + ((k.nv - k.nv) + (nw - nw)) +
                   ((gmin - gmin) + (gmax - gmax));
   const bool finite = probe == W(0);

@@ -8,11 +8,14 @@ target_include_directories(exact_mode_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/.
 target_link_libraries(exact_mode_test PRIVATE rtri::rtri rtri_warnings GTest::gtest_main)
 gtest_discover_tests(exact_mode_test TEST_PREFIX unit.)
 
-# Subnormal operands in the hot path (MXCSR flags): a speed hazard caught without a clock.
-add_executable(subnormal_hazard_test subnormal_hazard_test.cpp)
-target_include_directories(subnormal_hazard_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
-target_link_libraries(subnormal_hazard_test PRIVATE rtri::rtri rtri_warnings GTest::gtest_main)
-gtest_discover_tests(subnormal_hazard_test TEST_PREFIX unit.)
+# Subnormal operands in the hot path (MXCSR flags): a speed hazard caught without a clock. The
+# flags are x86's, so the test exists on x86 only (elsewhere there is nothing it could read).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i[3-6]86)$")
+  add_executable(subnormal_hazard_test subnormal_hazard_test.cpp)
+  target_include_directories(subnormal_hazard_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+  target_link_libraries(subnormal_hazard_test PRIVATE rtri::rtri rtri_warnings GTest::gtest_main)
+  gtest_discover_tests(subnormal_hazard_test TEST_PREFIX unit.)
+endif()
 
 # mode::watertight: Boost.Multiprecision (headers only) is the exact-sign reference of two tests.
 find_package(Boost REQUIRED)

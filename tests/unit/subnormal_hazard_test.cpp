@@ -22,10 +22,11 @@
 #include "rtri.hpp"
 #include "show.hpp"
 
-#if defined(__x86_64__) || defined(_M_X64) || defined(__i386__)
-#include <xmmintrin.h>
-#define RTRI_TEST_HAS_MXCSR 1
+// tests/unit/CMakeLists.txt builds this test on x86 only: the flags it reads are x86's.
+#if !(defined(__x86_64__) || defined(_M_X64) || defined(__i386__))
+#error "subnormal_hazard_test reads the x86 MXCSR register; CMake builds it on x86 only"
 #endif
+#include <xmmintrin.h>
 
 namespace {
 
@@ -72,7 +73,6 @@ unsigned hazard_flags(const std::vector<input<T>>& cs, int& first, int& hits) {
   first = -1;
   hits = 0;
   unsigned raised = 0;
-#ifdef RTRI_TEST_HAS_MXCSR
   for (std::size_t i = 0; i < cs.size(); ++i) {
     const input<T>& c = cs[i];
     _mm_setcsr(_mm_getcsr() & ~0x3Fu);  // clear the six sticky exception flags
@@ -84,9 +84,6 @@ unsigned hazard_flags(const std::vector<input<T>>& cs, int& first, int& hits) {
     if (f != 0 && first < 0) first = int(i);
     raised |= f;
   }
-#else
-  static_cast<void>(cs);
-#endif
   return raised;
 }
 
@@ -113,9 +110,6 @@ struct exact_unique : exact {
 
 template <class O, class T>
 void expect_no_hazard(const char* name) {
-#ifndef RTRI_TEST_HAS_MXCSR
-  GTEST_SKIP() << "needs the x86 MXCSR flags";
-#endif
   const auto cs = unit_scale_cases<T>(4000);
   int first = -1, hits = 0;
   const unsigned f = hazard_flags<O>(cs, first, hits);
