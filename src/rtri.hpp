@@ -957,27 +957,34 @@ template <class O>
 RTRI_INLINE hit<float> exact_kernel_float(const ray<float>& r, const vec3<float>& v0,
                                           const vec3<float>& v1, const vec3<float>& v2) noexcept {
   using W = double;
-  const vec3<W> S{W(r.origin.x), W(r.origin.y), W(r.origin.z)};
-  const vec3<W> D{W(r.dir.x), W(r.dir.y), W(r.dir.z)};
+  // Error bounds from the max-norms of the four vectors (proofs/06-exact.md § 6.1). Each norm is
+  // taken as soon as its vector is formed and the bounds before the solve, so that few values
+  // are live at once. x86-64-v3 has 16 vector registers; with the norms taken after the solve
+  // (all twelve coordinates still live) GCC 12 spilled more to the stack, and exact float took
+  // 153 instead of 141 instructions per test on typical input (docs/robustness.md § 1.2). The
+  // values are the same expressions either way (proofs/06-exact.md § 6.2, "Evaluation order").
   const vec3<W> a{W(v0.x), W(v0.y), W(v0.z)};
   const vec3<W> e0{W(v1.x) - a.x, W(v1.y) - a.y, W(v1.z) - a.z};
+  const W m0 = maxabs(e0);
   const vec3<W> e1{W(v2.x) - a.x, W(v2.y) - a.y, W(v2.z) - a.z};
+  const W m1 = maxabs(e1);
+  const vec3<W> D{W(r.dir.x), W(r.dir.y), W(r.dir.z)};
+  const W mD = maxabs(D);
+  const vec3<W> S{W(r.origin.x), W(r.origin.y), W(r.origin.z)};
+  const W mb = maxabs(sub(S, a));  // b = S − a; solve() forms the same difference again
+  const W p1 = mD * m1, p2 = mb * m0;
+  const W Md = m0 * p1, Mu = mb * p1, Mv = mD * p2;
+  const W Bd = bounds::exact_filter * Md;
+  const W Bu = bounds::exact_filter * Mu;
+  const W Bv = bounds::exact_filter * Mv;
+  const W Bw = bounds::exact_filter_sum * ((Md + Mu) + Mv);
+
   const terms<W> k = solve(S, D, a, e0, e1);
   const W nw = (k.det - k.nu) - k.nv;
 
   // The interval needs no test of its own: a NaN end fails every comparison with it (the exact
   // path then decides: a miss), and an empty one cannot hold t's enclosure (t_in below).
   const W tmin = W(r.tmin), tmax = W(r.tmax);
-
-  // Error bounds from the max-norms of the four vectors (proofs/06-exact.md § 6.1).
-  const W mD = maxabs(D), m0 = maxabs(e0), m1 = maxabs(e1), mb = maxabs(k.b);
-  const W p1 = mD * m1, p2 = mb * m0;
-  const W Md = m0 * p1, Mu = mb * p1, Mv = mD * p2, Mt = m1 * p2;
-  const W Bd = bounds::exact_filter * Md;
-  const W Bu = bounds::exact_filter * Mu;
-  const W Bv = bounds::exact_filter * Mv;
-  const W Bt = bounds::exact_filter * Mt;
-  const W Bw = bounds::exact_filter_sum * ((Md + Mu) + Mv);
 
   // Signs relative to det (an exact negation): x is certified positive when xs > B, negative
   // when xs < −B; det is certified when |det| > Bd.
@@ -1027,6 +1034,7 @@ RTRI_INLINE hit<float> exact_kernel_float(const ray<float>& r, const vec3<float>
     out = lo;
     return blo == bhi;
   };
+  const W Bt = bounds::exact_filter * (m1 * p2);  // Mt = m1·mb·m0, needed only from here on
   const enclosure te = enclose(k.nt, Bt);
   // tmin ≤ t ≤ tmax is certain when the enclosure lies inside; certainly false when it lies
   // outside (±inf ends compare as they should; a NaN end makes both false).
