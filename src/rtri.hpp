@@ -344,7 +344,9 @@ template <class T>
 inline constexpr T thr_shortcut_s2 = std::is_same_v<T, float> ? T(0x1p20) : T(0x1p100);
 
 /// Fast mode (Möller–Trumbore in T). Returns the hit under Options O; see the header comment.
-/// Branch-free: every test is evaluated and the conditions are combined with `&`.
+/// Written branch-free: every test is evaluated and the conditions are combined with `&`, never
+/// short-circuited. A compiler may still branch on them (GCC 12 at -O3 branches past the
+/// division when the edge tests reject), which changes the cost, never a value.
 template <class O, class T>
 RTRI_INLINE hit<T> fast_kernel(const ray<T>& r, const vec3<T>& v0, const vec3<T>& e0,
                    const vec3<T>& e1) noexcept {
