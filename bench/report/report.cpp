@@ -472,8 +472,6 @@ std::string read_first_line(const char* path, const char* key) {
   return "unknown";
 }
 
-std::string compiler() { return rtri_test::compiler_name(); }
-
 struct report_data {
   std::vector<score> scores;
   std::vector<std::string> families;
@@ -725,7 +723,7 @@ void write_report(std::ostream& o, const report_data& rd, const settings& st, co
     << "Regenerate: `bash scripts/main.sh` (quick size) or `bash scripts/main.sh --full`.\n\n"
     << "| | |\n|---|---|\n"
     << "| date (UTC) | " << date << " |\n"
-    << "| compiler | " << compiler() << " |\n"
+    << "| compiler | " << rtri_test::compiler_name() << " |\n"
     << "| build | " << RTRI_REPORT_BUILD_TYPE << ", flags `" << RTRI_REPORT_FLAGS
     << "` (CGAL's translation unit: -O2) |\n"
     << "| machine | " << read_first_line("/proc/cpuinfo", "model name") << ", " << sysconf(_SC_NPROCESSORS_ONLN)
