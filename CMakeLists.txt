@@ -16,6 +16,7 @@ option(RTRI_BUILD_TESTS    "Build rtri's tests"            ${PROJECT_IS_TOP_LEVE
 option(RTRI_BUILD_FUZZ     "Build rtri's fuzz targets (clang)" OFF)
 option(RTRI_BUILD_BENCH    "Build rtri's benchmarks"       OFF)
 option(RTRI_BUILD_EXAMPLES "Build rtri's examples"         ${PROJECT_IS_TOP_LEVEL})
+option(RTRI_BUILD_TOOLS    "With the tests: the measurement tools (failure_examples, accuracy_report) and their smoke runs" ON)
 option(RTRI_INSTALL        "Generate rtri's install rules" ${PROJECT_IS_TOP_LEVEL})
 
 # ---- Install rules and package config: find_package(rtri CONFIG) ----------------------------

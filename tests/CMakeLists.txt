@@ -17,7 +17,9 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/property/CMakeLists.txt)
   add_subdirectory(property)
 endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/CMakeLists.txt)
+# The measurement tools are not tests of the kernel; CI builds them (with their smoke runs) in the
+# presets whose output the docs quote or that check them hardest: release, gcc-o2, clang, sanitize.
+if(RTRI_BUILD_TOOLS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/CMakeLists.txt)
   add_subdirectory(tools)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_replay/CMakeLists.txt)

@@ -29,6 +29,7 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -200,8 +201,87 @@ bool same(const rtri::hit<T>& a, const rtri::hit<T>& b) {
 constexpr rtri::cull flip(rtri::cull c) {
   return c == rtri::cull::back ? rtri::cull::front : c == rtri::cull::front ? rtri::cull::back : c;
 }
-template <class O>
-using flipped = opts<flip(O::cull), O::epsilon, O::barycentrics, O::reject_nonfinite>;
+
+// ---- The option sets as data --------------------------------------------------------------------
+//
+// The claims sweep the option sets of kernels.hpp (for_each_cull_and_epsilon, for_each_option).
+// Each option set is its own instantiation of the kernel, but a claim's body (the oracle
+// comparison, the counterexample printing) need not be: a sweep is a loop over a table built once
+// from those lists, one entry per option set, holding the set's values, its name and the kernel
+// compiled for it. So only the entries' call targets are instantiated per option set, and each
+// claim's body once per mode and precision: at -O3 most of this file's compile time was the
+// optimiser working through one copy of every claim's body per option set.
+
+/// One option set O (an opts<...> of kernels.hpp) and one kernel's call under it.
+template <class T>
+struct option_set {
+  rtri::cull cull;                                ///< O::cull
+  rtri::epsilon epsilon;                          ///< O::epsilon
+  bool barycentrics;                              ///< O::barycentrics
+  bool reject_nonfinite;                          ///< O::reject_nonfinite
+  T absolute_epsilon;                             ///< static_cast<T>(O::absolute_epsilon)
+  std::string name;                               ///< options_name<O>()
+  rtri::hit<T> (*intersect)(const tri_case<T>&);  ///< Call::intersect<O, T>
+};
+
+template <class T>
+using option_table = std::vector<option_set<T>>;
+
+template <class Call, class T>
+struct option_table_builder {
+  option_table<T>& table;
+  template <class Tag>
+  void operator()(Tag) const {
+    using O = typename Tag::type;
+    table.push_back({O::cull, O::epsilon, O::barycentrics, O::reject_nonfinite,
+                     static_cast<T>(O::absolute_epsilon), options_name<O>(),
+                     &Call::template intersect<O, T>});
+  }
+};
+
+/// The 9 cull × epsilon option sets of for_each_cull_and_epsilon<Bary, Reject>, in its order,
+/// each with Call::intersect<O, T> (Call: a kernel descriptor, or one of the calls below).
+template <class Call, class T, bool Bary = true, bool Reject = true>
+const option_table<T>& cull_and_epsilon_sets() {
+  static const option_table<T> table = [] {
+    option_table<T> t;
+    for_each_cull_and_epsilon<Bary, Reject>(option_table_builder<Call, T>{t});
+    return t;
+  }();
+  return table;
+}
+
+/// The 36 option sets of for_each_option, in its order.
+template <class Call, class T>
+const option_table<T>& every_option_set() {
+  static const option_table<T> table = [] {
+    option_table<T> t;
+    for_each_option(option_table_builder<Call, T>{t});
+    return t;
+  }();
+  return table;
+}
+
+/// The entry of a table with the given option values (each table holds each set once).
+template <class T>
+const option_set<T>& find_set(const option_table<T>& table, rtri::cull c, rtri::epsilon e,
+                              bool barycentrics = true, bool reject_nonfinite = true) {
+  for (const option_set<T>& o : table)
+    if (o.cull == c && o.epsilon == e && o.barycentrics == barycentrics &&
+        o.reject_nonfinite == reject_nonfinite)
+      return o;
+  throw std::logic_error("no option set cull::" + std::string(name_of(c)) + ", epsilon::" +
+                         name_of(e) + " in the table");
+}
+
+/// K's precomputed-triangle overload, intersect(r, precompute(v0, v1, v2)), as a call.
+template <class K>
+struct precomputed_call {
+  template <class O, class T>
+  static rtri::hit<T> intersect(const tri_case<T>& c) {
+    return K::template intersect_precomputed<O>(c);
+  }
+};
 
 /// A non-finite value for one input slot (showable, so a counterexample says what was injected).
 struct injection {
@@ -266,16 +346,15 @@ struct DecisionEqualsOracleOutsideTheBand {
   void operator()(const tri_case<T>& c) {
     const auto s = rtri_oracle::solve(c.r, c.v0, c.v1, c.v2);
     const auto a = K::analyse(c, s);
-    for_each_cull_and_epsilon([&](auto o) {
-      using O = typename decltype(o)::type;
-      const bool want = K::expected_hit(s, O::cull);
-      const rtri::hit<T> h = K::template intersect<O>(c);
+    for (const option_set<T>& o : cull_and_epsilon_sets<K, T>()) {
+      const bool want = K::expected_hit(s, o.cull);
+      const rtri::hit<T> h = o.intersect(c);
       const bool agree = h.hit == want;
-      if (K::decision_certain(a, O::epsilon)) {
+      if (K::decision_certain(a, o.epsilon)) {
         n.add("certified decisions");
         if (!agree) {
-          RC_LOG() << "options: " << options_name<O>() << "\nkernel: " << show(h) << "\n"
-                   << show(s) << "\n" << show(a, O::epsilon) << "\n";
+          RC_LOG() << "options: " << o.name << "\nkernel: " << show(h) << "\n"
+                   << show(s) << "\n" << show(a, o.epsilon) << "\n";
           RC_FAIL("the decision differs from the oracle's outside every band");
         }
       } else if (a.hypothesis()) {
@@ -285,7 +364,7 @@ struct DecisionEqualsOracleOutsideTheBand {
         n.add("outside the hypothesis");
         if (!agree) n.add("disagreements outside the hypothesis");
       }
-    });
+    }
   }
 };
 
@@ -348,33 +427,31 @@ struct CullingAgreesWithTheExactSignOfDet {
     if (s.v != verdict::invalid && s.x.det < 0) RC_ASSERT(sb.v == verdict::culled);
     if (s.v != verdict::invalid && s.x.det > 0) RC_ASSERT(sf.v == verdict::culled);
     const auto a = K::analyse(c, s);
-    for_each_cull_and_epsilon([&](auto o) {
-      using O = typename decltype(o)::type;
-      if constexpr (O::cull != rtri::cull::none) {
-        const rtri::hit<T> h = K::template intersect<O>(c);
-        if (!h.hit) return;
-        const bool right_side = O::cull == rtri::cull::back ? s.x.det > 0 : s.x.det < 0;
-        if (K::det_sign_certain(a, O::epsilon)) {
-          n.add("certified hits");
-          if (!right_side) {
-            RC_LOG() << "options: " << options_name<O>() << "\nkernel: " << show(h) << "\n"
-                     << show(s) << "\n" << show(a, O::epsilon) << "\n";
-            RC_FAIL("a culled-side hit: the exact det has the rejected sign");
-          }
-        } else {
-          n.add("uncertified hits");
-          if (!right_side) n.add("wrong-side hits");
+    for (const option_set<T>& o : cull_and_epsilon_sets<K, T>()) {
+      if (o.cull == rtri::cull::none) continue;
+      const rtri::hit<T> h = o.intersect(c);
+      if (!h.hit) continue;
+      const bool right_side = o.cull == rtri::cull::back ? s.x.det > 0 : s.x.det < 0;
+      if (K::det_sign_certain(a, o.epsilon)) {
+        n.add("certified hits");
+        if (!right_side) {
+          RC_LOG() << "options: " << o.name << "\nkernel: " << show(h) << "\n"
+                   << show(s) << "\n" << show(a, o.epsilon) << "\n";
+          RC_FAIL("a culled-side hit: the exact det has the rejected sign");
         }
+      } else {
+        n.add("uncertified hits");
+        if (!right_side) n.add("wrong-side hits");
       }
-    });
+    }
   }
 };
 
 /// Whether the compiler may fuse a*b + c into an FMA here (hardware FMA available). Then two
-/// inlined copies of the same kernel may be contracted differently (Clang -O3
-/// -ffp-contract=fast does), so bitwise-equality claims between two call sites hold only where
-/// the decision is certified; the difference is counted, and the decision must still agree
-/// outside the bands.
+/// compiled copies of the same kernel (two option sets' instantiations, or the vertex and the
+/// precomputed overload) may be contracted differently (Clang -O3 -ffp-contract=fast does), so
+/// bitwise-equality claims between two call sites hold only where the decision is certified; the
+/// difference is counted, and the decision must still agree outside the bands.
 #if defined(__FP_FAST_FMA) || defined(__FP_FAST_FMAF) || defined(__FMA__) || defined(__ARM_FEATURE_FMA)
 constexpr bool fma_build = true;
 #else
@@ -388,11 +465,11 @@ struct CullNoneIsTheDisjointUnionOfBackAndFront {
   static constexpr const char* name = "CullNoneIsTheDisjointUnionOfBackAndFront";
   static constexpr int cases = 2000;
   counters n;
-  template <rtri::epsilon E>
-  void check(const tri_case<T>& c) {
-    const rtri::hit<T> hn = K::template intersect<opts<rtri::cull::none, E>>(c);
-    const rtri::hit<T> hb = K::template intersect<opts<rtri::cull::back, E>>(c);
-    const rtri::hit<T> hf = K::template intersect<opts<rtri::cull::front, E>>(c);
+  void check(const tri_case<T>& c, rtri::epsilon E) {
+    const option_table<T>& sets = cull_and_epsilon_sets<K, T>();
+    const rtri::hit<T> hn = find_set(sets, rtri::cull::none, E).intersect(c);
+    const rtri::hit<T> hb = find_set(sets, rtri::cull::back, E).intersect(c);
+    const rtri::hit<T> hf = find_set(sets, rtri::cull::front, E).intersect(c);
     RC_LOG() << "epsilon::" << name_of(E) << "\nnone: " << show(hn) << "\nback: " << show(hb)
              << "\nfront: " << show(hf) << "\n";
     const bool exact_union = !(hb.hit && hf.hit) && hn.hit == (hb.hit || hf.hit) &&
@@ -401,8 +478,8 @@ struct CullNoneIsTheDisjointUnionOfBackAndFront {
       n.add(hn.hit ? "hits" : "misses");
       return;
     }
-    // On an FMA build the three instantiations are three inlined copies of the kernel, which the
-    // compiler may contract differently (as two call sites of one kernel: see
+    // On an FMA build the three option sets are three compiled copies of the kernel, which the
+    // compiler may contract differently (as the two overloads: see
     // PrecomputedTriangleGivesBitwiseTheSameResult); then only the certified decisions must
     // hold, each equal to the oracle's.
     RC_ASSERT(fma_build);
@@ -416,9 +493,9 @@ struct CullNoneIsTheDisjointUnionOfBackAndFront {
     n.add("contracted differently in the three instantiations (FMA build)");
   }
   void operator()(const tri_case<T>& c) {
-    check<rtri::epsilon::none>(c);
-    check<rtri::epsilon::absolute>(c);
-    check<rtri::epsilon::relative>(c);
+    check(c, rtri::epsilon::none);
+    check(c, rtri::epsilon::absolute);
+    check(c, rtri::epsilon::relative);
   }
 };
 
@@ -445,15 +522,17 @@ struct SwappingV1AndV2NegatesDetAndSwapsUV {
 
     const auto a = K::analyse(c, s);
     const auto a2 = K::analyse(w, s2);
-    for_each_cull_and_epsilon([&](auto o) {
-      using O = typename decltype(o)::type;
-      using O2 = flipped<O>;
-      const rtri::hit<T> h = K::template intersect<O>(c);
-      const rtri::hit<T> h2 = K::template intersect<O2>(w);
-      if (K::decision_certain(a, O::epsilon) && K::decision_certain(a2, O::epsilon)) {
+    const option_table<T>& sets = cull_and_epsilon_sets<K, T>();
+    for (const option_set<T>& o : sets) {
+      // The same option set with the cull side flipped.
+      const option_set<T>& o2 =
+          find_set(sets, flip(o.cull), o.epsilon, o.barycentrics, o.reject_nonfinite);
+      const rtri::hit<T> h = o.intersect(c);
+      const rtri::hit<T> h2 = o2.intersect(w);
+      if (K::decision_certain(a, o.epsilon) && K::decision_certain(a2, o.epsilon)) {
         n.add("certified decisions");
         if (h.hit != h2.hit) {
-          RC_LOG() << "options: " << options_name<O>() << " / swapped: " << options_name<O2>()
+          RC_LOG() << "options: " << o.name << " / swapped: " << o2.name
                    << "\nkernel: " << show(h) << "\nswapped: " << show(h2) << "\n";
           RC_FAIL("swapping v1 and v2 (and the cull side) changed a certified decision");
         }
@@ -461,20 +540,20 @@ struct SwappingV1AndV2NegatesDetAndSwapsUV {
         n.add("uncertified decisions");
         if (h.hit != h2.hit) n.add("changed uncertified decisions");
       }
-      if (!(h.hit && h2.hit && K::outputs_bounded(a) && K::outputs_bounded(a2))) return;
+      if (!(h.hit && h2.hit && K::outputs_bounded(a) && K::outputs_bounded(a2))) continue;
       const auto R = [](T x) { return rtri_oracle::to_rational(x); };
       const rational du = abs(R(h2.u) - R(h.v)), dv = abs(R(h2.v) - R(h.u)), dt = abs(R(h2.t) - R(h.t));
       const rational bu = K::output_bound(a2, 'u') + K::output_bound(a, 'v');
       const rational bv = K::output_bound(a2, 'v') + K::output_bound(a, 'u');
       const rational bt = K::output_bound(a2, 't') + K::output_bound(a, 't');
       if (du > bu || dv > bv || dt > bt) {
-        RC_LOG() << "options: " << options_name<O>() << "\nkernel: " << show(h)
+        RC_LOG() << "options: " << o.name << "\nkernel: " << show(h)
                  << "\nswapped: " << show(h2) << "\n|u' - v| " << show(du) << " vs " << show(bu)
                  << ", |v' - u| " << show(dv) << " vs " << show(bv) << ", |t' - t| " << show(dt)
                  << " vs " << show(bt) << "\n";
         RC_FAIL("swapping v1 and v2 did not swap u and v (or moved t) within the bounds");
       }
-    });
+    }
   }
 };
 
@@ -484,12 +563,13 @@ struct SwappingV1AndV2NegatesDetAndSwapsUV {
 
 /// Tolerates a difference between two call sites of the same kernel on an FMA build when the
 /// case's decision is not certified or the decisions agree.
-template <class K, class O, class T>
-bool contraction_explains(const tri_case<T>& c, const rtri::hit<T>& a, const rtri::hit<T>& b) {
+template <class K, class T>
+bool contraction_explains(const tri_case<T>& c, rtri::epsilon e, const rtri::hit<T>& a,
+                          const rtri::hit<T>& b) {
   if (!fma_build) return false;
   if (a.hit == b.hit) return true;
   const auto s = rtri_oracle::solve(c.r, c.v0, c.v1, c.v2);
-  return !K::decision_certain(K::analyse(c, s), O::epsilon);
+  return !K::decision_certain(K::analyse(c, s), e);
 }
 
 template <class K, class T>
@@ -522,20 +602,18 @@ struct ScalingByAPowerOfTwoLeavesTheDecisionUnchanged {
     n.add("cases checked");
     RC_LOG() << "scaled:\n";
     showValue(d, RC_LOG());
-    for_each_cull_and_epsilon([&](auto o) {
-      using O = typename decltype(o)::type;
-      if constexpr (O::epsilon != rtri::epsilon::absolute) {
-        const rtri::hit<T> h = K::template intersect<O>(c);
-        const rtri::hit<T> h2 = K::template intersect<O>(d);
-        if (!same(h, h2) && contraction_explains<K, O>(c, h, h2)) {
-          n.add("contracted differently at the two call sites (FMA build)");
-        } else if (!same(h, h2)) {
-          RC_LOG() << "options: " << options_name<O>() << "\nkernel: " << show(h)
-                   << "\nscaled: " << show(h2) << "\n";
-          RC_FAIL("scaling by a power of two changed the result");
-        }
+    for (const option_set<T>& o : cull_and_epsilon_sets<K, T>()) {
+      if (o.epsilon == rtri::epsilon::absolute) continue;
+      const rtri::hit<T> h = o.intersect(c);
+      const rtri::hit<T> h2 = o.intersect(d);
+      if (!same(h, h2) && contraction_explains<K>(c, o.epsilon, h, h2)) {
+        n.add("contracted differently at the two call sites (FMA build)");
+      } else if (!same(h, h2)) {
+        RC_LOG() << "options: " << o.name << "\nkernel: " << show(h)
+                 << "\nscaled: " << show(h2) << "\n";
+        RC_FAIL("scaling by a power of two changed the result");
       }
-    });
+    }
   }
 };
 
@@ -559,16 +637,15 @@ struct NonFiniteInputIsAMiss {
     else
       RC_ASSERT(s.v != verdict::hit);
     n.add("cases");
-    const auto check = [&](auto o) {
-      using O = typename decltype(o)::type;
-      const rtri::hit<T> h = K::template intersect<O>(c);
-      if (h.hit || h.t != 0 || h.u != 0 || h.v != 0) {
-        RC_LOG() << "options: " << options_name<O>() << "\nkernel: " << show(h) << "\n";
-        RC_FAIL("non-finite input gave a hit or nonzero outputs");
+    for (const option_table<T>* sets :
+         {&cull_and_epsilon_sets<K, T, true, true>(), &cull_and_epsilon_sets<K, T, false, true>()})
+      for (const option_set<T>& o : *sets) {
+        const rtri::hit<T> h = o.intersect(c);
+        if (h.hit || h.t != 0 || h.u != 0 || h.v != 0) {
+          RC_LOG() << "options: " << o.name << "\nkernel: " << show(h) << "\n";
+          RC_FAIL("non-finite input gave a hit or nonzero outputs");
+        }
       }
-    };
-    for_each_cull_and_epsilon<true, true>(check);
-    for_each_cull_and_epsilon<false, true>(check);
   }
 };
 
@@ -581,21 +658,20 @@ struct AHitHasFiniteValuesInRange {
   counters n;
   void operator()(const tri_case<T>& c) {
     static const rational one_plus_slack = 1 + K::template range_slack<T>();
-    for_each_option([&](auto o) {
-      using O = typename decltype(o)::type;
-      const rtri::hit<T> h = K::template intersect<O>(c);
-      if (!h.hit) return;
+    for (const option_set<T>& o : every_option_set<K, T>()) {
+      const rtri::hit<T> h = o.intersect(c);
+      if (!h.hit) continue;
       n.add("hits");
-      RC_LOG() << "options: " << options_name<O>() << "\nkernel: " << show(h) << "\n";
+      RC_LOG() << "options: " << o.name << "\nkernel: " << show(h) << "\n";
       RC_ASSERT(std::isfinite(h.t) && std::isfinite(h.u) && std::isfinite(h.v));
       RC_ASSERT(c.r.tmin <= h.t && h.t <= c.r.tmax);
-      if constexpr (O::barycentrics) {
+      if (o.barycentrics) {
         RC_ASSERT(h.u >= 0 && h.v >= 0);
         RC_ASSERT(rtri_oracle::to_rational(h.u) + rtri_oracle::to_rational(h.v) <= one_plus_slack);
       } else {
         RC_ASSERT(h.u == 0 && h.v == 0);
       }
-    });
+    }
   }
 };
 
@@ -606,16 +682,15 @@ struct AMissReportsZeros {
   static constexpr int cases = 1000;
   counters n;
   void operator()(const tri_case<T>& c) {
-    for_each_option([&](auto o) {
-      using O = typename decltype(o)::type;
-      const rtri::hit<T> h = K::template intersect<O>(c);
-      if (h.hit) return;
+    for (const option_set<T>& o : every_option_set<K, T>()) {
+      const rtri::hit<T> h = o.intersect(c);
+      if (h.hit) continue;
       n.add("misses");
       if (h.t != 0 || h.u != 0 || h.v != 0) {
-        RC_LOG() << "options: " << options_name<O>() << "\nkernel: " << show(h) << "\n";
+        RC_LOG() << "options: " << o.name << "\nkernel: " << show(h) << "\n";
         RC_FAIL("a miss reported nonzero t, u or v");
       }
-    });
+    }
   }
 };
 
@@ -626,19 +701,21 @@ struct PrecomputedTriangleGivesBitwiseTheSameResult {
   static constexpr int cases = 1000;
   counters n;
   void operator()(const tri_case<T>& c) {
-    for_each_option([&](auto o) {
-      using O = typename decltype(o)::type;
-      const rtri::hit<T> h = K::template intersect<O>(c);
-      const rtri::hit<T> hp = K::template intersect_precomputed<O>(c);
+    const option_table<T>& precomputed = every_option_set<precomputed_call<K>, T>();
+    for (const option_set<T>& o : every_option_set<K, T>()) {
+      const option_set<T>& op =
+          find_set(precomputed, o.cull, o.epsilon, o.barycentrics, o.reject_nonfinite);
+      const rtri::hit<T> h = o.intersect(c);
+      const rtri::hit<T> hp = op.intersect(c);
       n.add("calls");
-      if (!same(h, hp) && contraction_explains<K, O>(c, h, hp)) {
+      if (!same(h, hp) && contraction_explains<K>(c, o.epsilon, h, hp)) {
         n.add("contracted differently at the two call sites (FMA build)");
       } else if (!same(h, hp)) {
-        RC_LOG() << "options: " << options_name<O>() << "\nvertices: " << show(h)
+        RC_LOG() << "options: " << o.name << "\nvertices: " << show(h)
                  << "\nprecomputed: " << show(hp) << "\n";
         RC_FAIL("the precomputed triangle gave a different result");
       }
-    });
+    }
   }
 };
 
@@ -710,30 +787,28 @@ struct ExactWhenEveryIntermediateIsRepresentable {
     const bool t_ok = sd != 0 && t >= c.r.tmin && t <= c.r.tmax &&
                       std::fabs(t) <= std::numeric_limits<T>::max();
     const rational M = tree.value(tree.M, 3);
-    for_each_cull_and_epsilon([&](auto o) {
-      using O = typename decltype(o)::type;
+    for (const option_set<T>& o : cull_and_epsilon_sets<fast_kernel, T>()) {
       rational thr = 0;
-      if constexpr (O::epsilon == rtri::epsilon::absolute)
-        thr = rtri_oracle::to_rational(static_cast<T>(O::absolute_epsilon));
-      if constexpr (O::epsilon == rtri::epsilon::relative)
+      if (o.epsilon == rtri::epsilon::absolute) thr = rtri_oracle::to_rational(o.absolute_epsilon);
+      if (o.epsilon == rtri::epsilon::relative)
         thr = rtri_oracle::to_rational(rtri_oracle::round_to<T>(
             rtri_oracle::to_rational(rtri::bounds::fast_det<T>) * M));
-      const bool det_ok = O::cull == rtri::cull::back    ? det > thr
-                          : O::cull == rtri::cull::front ? det < -thr
-                                                         : abs(det) > thr;
+      const bool det_ok = o.cull == rtri::cull::back    ? det > thr
+                          : o.cull == rtri::cull::front ? det < -thr
+                                                        : abs(det) > thr;
       const bool want = det_ok && edges && t_ok;
-      const rtri::hit<T> h = fast_kernel::intersect<O>(c);
+      const rtri::hit<T> h = o.intersect(c);
       if (want) n.add("hits");
       const bool outputs = !want || (h.t == s.t_rounded && h.u == s.u_rounded && h.v == s.v_rounded);
       if (h.hit != want || !outputs) {
-        RC_LOG() << "options: " << options_name<O>() << "\nkernel: " << show(h) << "\n"
+        RC_LOG() << "options: " << o.name << "\nkernel: " << show(h) << "\n"
                  << show(s) << "\nexact decision: " << (want ? "hit" : "miss") << " (det test "
                  << det_ok << ", edges " << edges << ", t " << t_ok << "); correctly rounded t "
                  << literal(s.t_rounded) << ", u " << literal(s.u_rounded) << ", v "
                  << literal(s.v_rounded) << "\n";
         RC_FAIL("an exactly computed case did not give the exact decision and rounded outputs");
       }
-    });
+    }
   }
 };
 
@@ -745,11 +820,11 @@ struct EpsilonHasNoEffect {
   static constexpr const char* name = "EpsilonHasNoEffect";
   static constexpr int cases = 1000;
   counters n;
-  template <rtri::cull C>
-  void check(const tri_case<T>& c) {
-    const auto h0 = exact_kernel::intersect<opts<C, rtri::epsilon::none>>(c);
-    const auto h1 = exact_kernel::intersect<opts<C, rtri::epsilon::absolute>>(c);
-    const auto h2 = exact_kernel::intersect<opts<C, rtri::epsilon::relative>>(c);
+  void check(const tri_case<T>& c, rtri::cull C) {
+    const option_table<T>& sets = cull_and_epsilon_sets<exact_kernel, T>();
+    const auto h0 = find_set(sets, C, rtri::epsilon::none).intersect(c);
+    const auto h1 = find_set(sets, C, rtri::epsilon::absolute).intersect(c);
+    const auto h2 = find_set(sets, C, rtri::epsilon::relative).intersect(c);
     n.add(h0.hit ? "hits" : "misses");
     if (!same(h0, h1) || !same(h0, h2)) {
       RC_LOG() << "cull::" << name_of(C) << "\nnone: " << show(h0) << "\nabsolute: " << show(h1)
@@ -758,15 +833,23 @@ struct EpsilonHasNoEffect {
     }
   }
   void operator()(const tri_case<T>& c) {
-    check<rtri::cull::none>(c);
-    check<rtri::cull::back>(c);
-    check<rtri::cull::front>(c);
+    check(c, rtri::cull::none);
+    check(c, rtri::cull::back);
+    check(c, rtri::cull::front);
   }
 };
 
 template <class O>
 struct unique_edges : O {
   static constexpr rtri::edges edges = rtri::edges::unique;
+};
+
+/// Exact mode with edges::unique, as a call.
+struct exact_unique_edges_call {
+  template <class O, class T>
+  static rtri::hit<T> intersect(const tri_case<T>& c) {
+    return exact_kernel::intersect<unique_edges<O>>(c);
+  }
 };
 
 /// edges::unique decides like edges::closed wherever no edge function is exactly zero, and on
@@ -781,20 +864,22 @@ struct UniqueEdgesDifferFromClosedOnlyOnTheBoundary {
     const auto s = rtri_oracle::solve(c.r, c.v0, c.v1, c.v2);
     const bool boundary = s.v != verdict::invalid && s.x.det != 0 &&
                           (s.x.nu == 0 || s.x.nv == 0 || s.x.det - s.x.nu - s.x.nv == 0);
-    for_each_cull_and_epsilon([&](auto o) {
-      using O = typename decltype(o)::type;
-      const auto hc = exact_kernel::intersect<O>(c);
-      const auto hu = exact_kernel::intersect<unique_edges<O>>(c);
+    const option_table<T>& unique = cull_and_epsilon_sets<exact_unique_edges_call, T>();
+    for (const option_set<T>& o : cull_and_epsilon_sets<exact_kernel, T>()) {
+      const option_set<T>& ou =
+          find_set(unique, o.cull, o.epsilon, o.barycentrics, o.reject_nonfinite);
+      const auto hc = o.intersect(c);
+      const auto hu = ou.intersect(c);
       n.add(boundary ? "boundary cases" : "other cases");
       if (boundary && hc.hit && !hu.hit) n.add("boundary hits removed");
       const bool ok = boundary ? (!hu.hit || same(hu, hc)) : same(hu, hc);
       if (!ok) {
-        RC_LOG() << "options: " << options_name<O>() << "\nclosed: " << show(hc)
+        RC_LOG() << "options: " << o.name << "\nclosed: " << show(hc)
                  << "\nunique: " << show(hu) << "\n" << show(s) << "\n";
         RC_FAIL(boundary ? "edges::unique added a hit on the boundary"
                          : "edges::unique changed a result off the boundary");
       }
-    });
+    }
   }
 };
 

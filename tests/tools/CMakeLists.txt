@@ -45,6 +45,6 @@ target_compile_definitions(failure_examples PRIVATE
   RTRI_BUILD_TYPE="${CMAKE_BUILD_TYPE}" RTRI_CXX_FLAGS="${_rtri_tools_flags}")
 
 # The program must keep working, and finds no unexplained disagreement (exit status 3 otherwise):
-# a small run in every ctest (a few seconds).
+# a small run in every ctest that builds the tools (a few seconds; RTRI_BUILD_TOOLS).
 add_test(NAME tools.failure_examples_runs
          COMMAND failure_examples --cases 300 --search 300 --out ${CMAKE_CURRENT_BINARY_DIR}/failure_examples_smoke.md)
