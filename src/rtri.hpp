@@ -436,6 +436,16 @@ RTRI_INLINE hit<T> fast_kernel(const ray<T>& r, const vec3<T>& v0, const vec3<T>
 //  dyadic arithmetic (big integers times powers of two), standard library only.
 // ============================================================================================
 
+// GCC's -Wmaybe-uninitialized cannot follow the limb counts of the big integers below: only
+// limbs below n are ever read, and each is written first (valgrind's memcheck finds no read of
+// an uninitialised value in exact mode's unit tests and its decision and output properties),
+// but at -O3, with constants propagated into the loops, GCC 12 warns about reads it cannot rule
+// out. Off for this part of the header only, so that a user's -Werror build does not fail on it.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
 /// Magnitude-and-sign big integer with N 32-bit limbs, little-endian, no heap. Only the limbs
 /// below n are meaningful; s is -1, 0 or +1 and is 0 exactly when n == 0.
 template <int N>
@@ -477,8 +487,14 @@ inline void big_add_mag(bigint<N>& r, const bigint<N>& a, const bigint<N>& b) no
   const bigint<N>& x = a.n >= b.n ? a : b;
   const bigint<N>& y = a.n >= b.n ? b : a;
   std::uint64_t carry = 0;
-  for (int i = 0; i < x.n; ++i) {
-    carry += std::uint64_t(x.w[i]) + (i < y.n ? y.w[i] : 0u);
+  int i = 0;
+  for (; i < y.n; ++i) {
+    carry += std::uint64_t(x.w[i]) + y.w[i];
+    r.w[i] = static_cast<std::uint32_t>(carry);
+    carry >>= 32;
+  }
+  for (; i < x.n; ++i) {
+    carry += x.w[i];
     r.w[i] = static_cast<std::uint32_t>(carry);
     carry >>= 32;
   }
@@ -489,8 +505,15 @@ inline void big_add_mag(bigint<N>& r, const bigint<N>& a, const bigint<N>& b) no
 template <int N>
 inline void big_sub_mag(bigint<N>& r, const bigint<N>& a, const bigint<N>& b) noexcept {
   std::int64_t borrow = 0;
-  for (int i = 0; i < a.n; ++i) {
-    std::int64_t d = std::int64_t(a.w[i]) - (i < b.n ? std::int64_t(b.w[i]) : 0) - borrow;
+  int i = 0;
+  const int nb = b.n < a.n ? b.n : a.n;  // b.n (|a| ≥ |b|), bounded by a.n for the compiler's sake
+  for (; i < nb; ++i) {
+    const std::int64_t d = std::int64_t(a.w[i]) - std::int64_t(b.w[i]) - borrow;
+    borrow = d < 0;
+    r.w[i] = static_cast<std::uint32_t>(d + (borrow << 32));
+  }
+  for (; i < a.n; ++i) {
+    const std::int64_t d = std::int64_t(a.w[i]) - borrow;
     borrow = d < 0;
     r.w[i] = static_cast<std::uint32_t>(d + (borrow << 32));
   }
@@ -533,8 +556,19 @@ inline void big_mul(bigint<N>& r, const bigint<N>& a, const bigint<N>& b) noexce
     return;
   }
   const int n = a.n + b.n;
-  for (int i = 0; i < n; ++i) r.w[i] = 0;
-  for (int i = 0; i < a.n; ++i) {
+  // Row 0 writes limbs 0 .. b.n; row i adds into limbs i .. i + b.n − 1 and writes limb i + b.n,
+  // so nothing needs clearing first.
+  {
+    std::uint64_t carry = 0;
+    const std::uint64_t a0 = a.w[0];
+    for (int j = 0; j < b.n; ++j) {
+      carry += a0 * b.w[j];
+      r.w[j] = static_cast<std::uint32_t>(carry);
+      carry >>= 32;
+    }
+    r.w[b.n] = static_cast<std::uint32_t>(carry);
+  }
+  for (int i = 1; i < a.n; ++i) {
     std::uint64_t carry = 0;
     const std::uint64_t ai = a.w[i];
     for (int j = 0; j < b.n; ++j) {
@@ -559,15 +593,15 @@ inline void big_shl(bigint<N>& r, const bigint<N>& a, int k) noexcept {
   const int limbs = k / 32, bits = k % 32;
   const int n = a.n;
   const int s = a.s;
-  r.w[n + limbs] = 0;
-  for (int i = n - 1; i >= 0; --i) {
-    const std::uint32_t x = a.w[i];
-    if (bits) {
-      r.w[i + limbs + 1] |= x >> (32 - bits);
-      r.w[i + limbs] = x << bits;
-    } else {
-      r.w[i + limbs] = x;
-    }
+  // From the top down, so that r may alias a: limb j of the result takes the low bits of a's
+  // limb j − limbs and the high bits of the limb below it.
+  if (bits == 0) {
+    for (int i = n - 1; i >= 0; --i) r.w[i + limbs] = a.w[i];
+    r.w[n + limbs] = 0;
+  } else {
+    r.w[n + limbs] = a.w[n - 1] >> (32 - bits);
+    for (int i = n - 1; i > 0; --i) r.w[i + limbs] = (a.w[i] << bits) | (a.w[i - 1] >> (32 - bits));
+    r.w[limbs] = a.w[0] << bits;
   }
   for (int i = 0; i < limbs; ++i) r.w[i] = 0;
   r.n = n + limbs + 1;
@@ -589,24 +623,98 @@ struct dyadic {
   int e;
 };
 
+/// The number of trailing zero bits of m ≠ 0.
+inline int trailing_zeros(std::uint64_t m) noexcept {
+#if defined(__GNUC__) || defined(__clang__)
+  return __builtin_ctzll(m);
+#else
+  int n = 0;
+  for (; (m & 1u) == 0; m >>= 1) ++n;
+  return n;
+#endif
+}
+
+/// r = x exactly (finite x), read from x's bits: x = ±m·2^e with m odd (or x = 0).
 template <int N, class T>
 inline void dy_set(dyadic<N>& r, T x) noexcept {
-  int ex = 0;
-  const T f = std::frexp(x, &ex);  // x = f · 2^ex, 0.5 ≤ |f| < 1 (finite x)
-  constexpr int p = std::numeric_limits<T>::digits;
-  std::uint64_t m = static_cast<std::uint64_t>(std::fabs(std::ldexp(f, p)));
-  int e = ex - p;
-  while (m != 0 && (m & 1u) == 0) {
-    m >>= 1;
-    ++e;
+  using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+  constexpr int p = std::numeric_limits<T>::digits;         // 24 or 53, with the hidden bit
+  constexpr int bias = std::numeric_limits<T>::max_exponent - 1;  // 127 or 1023
+  constexpr int width = int(sizeof(T)) * 8;
+  static_assert(std::numeric_limits<T>::is_iec559 && (p == 24 || p == 53),
+                "rtri: the exact path reads IEEE 754 binary32 and binary64 encodings");
+  U b;
+  std::memcpy(&b, &x, sizeof b);
+  const int biased = int((b >> (p - 1)) & ((U(1) << (width - p)) - 1));
+  std::uint64_t m = std::uint64_t(b & ((U(1) << (p - 1)) - 1));
+  // Normal: the hidden bit and exponent biased − bias; subnormal: exponent 1 − bias.
+  if (biased != 0) m |= std::uint64_t(1) << (p - 1);
+  int e = (biased != 0 ? biased : 1) - bias - (p - 1);
+  if (m == 0) {
+    big_set_u64(r.m, 0);
+    r.e = 0;
+    return;
+  }
+  const int tz = trailing_zeros(m);
+  m >>= tz;
+  e += tz;
+  big_set_u64(r.m, m);
+  r.m.s = (b >> (width - 1)) != 0 ? -1 : 1;
+  r.e = e;
+}
+/// The number of significant bits of m (0 for m = 0).
+inline int bit_length(std::uint64_t m) noexcept {
+#if defined(__GNUC__) || defined(__clang__)
+  return m == 0 ? 0 : 64 - __builtin_clzll(m);
+#else
+  int n = 0;
+  for (; m != 0; m >>= 1) ++n;
+  return n;
+#endif
+}
+
+/// r = a + sb·b in 64-bit integers, when both significands have at most two limbs and the
+/// aligned magnitudes stay below 2^62 (so their sum is below 2^63). Returns false, r untouched,
+/// otherwise. Most sums of the exact path are of this kind: differences of two inputs, and sums
+/// of products of float inputs.
+template <int N>
+inline bool dy_add_small(dyadic<N>& r, const dyadic<N>& a, const dyadic<N>& b, int sb) noexcept {
+  if (a.m.n > 2 || b.m.n > 2) return false;
+  auto value = [](const bigint<N>& x) {
+    return std::uint64_t(x.w[0]) | (x.n > 1 ? std::uint64_t(x.w[1]) << 32 : 0u);
+  };
+  std::uint64_t x = value(a.m), y = value(b.m);
+  const int d = a.e - b.e;  // align to the smaller exponent
+  if (d >= 0) {
+    if (d > 61 || bit_length(x) + d > 62 || bit_length(y) > 62) return false;
+    x <<= d;
+  } else {
+    if (-d > 61 || bit_length(y) - d > 62 || bit_length(x) > 62) return false;
+    y <<= -d;
+  }
+  const int sa = a.m.s, sy = b.m.s * sb;
+  std::uint64_t m;
+  int s;
+  if (sa == sy) {
+    m = x + y;
+    s = sa;
+  } else if (x >= y) {
+    m = x - y;
+    s = m == 0 ? 0 : sa;
+  } else {
+    m = y - x;
+    s = sy;
   }
   big_set_u64(r.m, m);
-  r.m.s = m == 0 ? 0 : (x < T(0) ? -1 : 1);
-  r.e = m == 0 ? 0 : e;
+  r.m.s = s;
+  r.e = d >= 0 ? b.e : a.e;
+  return true;
 }
+
 /// r = a + sb·b (r may alias neither).
 template <int N>
 inline void dy_add(dyadic<N>& r, const dyadic<N>& a, const dyadic<N>& b, int sb) noexcept {
+  if (a.m.s != 0 && b.m.s != 0 && dy_add_small(r, a, b, sb)) return;
   if (b.m.s == 0) {
     big_copy(r.m, a.m);
     r.e = a.e;
@@ -942,6 +1050,10 @@ RTRI_COLD hit<T> exact_slow(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v
   }
   return h;
 }
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 template <class T>
 inline double maxabs(const vec3<T>& a) noexcept {
