@@ -506,8 +506,7 @@ template <int N>
 inline void big_sub_mag(bigint<N>& r, const bigint<N>& a, const bigint<N>& b) noexcept {
   std::int64_t borrow = 0;
   int i = 0;
-  const int nb = b.n < a.n ? b.n : a.n;  // b.n (|a| ≥ |b|), bounded by a.n for the compiler's sake
-  for (; i < nb; ++i) {
+  for (; i < b.n; ++i) {  // b.n ≤ a.n, since |a| ≥ |b|
     const std::int64_t d = std::int64_t(a.w[i]) - std::int64_t(b.w[i]) - borrow;
     borrow = d < 0;
     r.w[i] = static_cast<std::uint32_t>(d + (borrow << 32));
@@ -608,12 +607,20 @@ inline void big_shl(bigint<N>& r, const bigint<N>& a, int k) noexcept {
   r.s = s;
   big_trim(r);
 }
+/// The number of significant bits of m (0 for m = 0).
+inline int bit_length(std::uint64_t m) noexcept {
+#if defined(__GNUC__) || defined(__clang__)
+  return m == 0 ? 0 : 64 - __builtin_clzll(m);
+#else
+  int n = 0;
+  for (; m != 0; m >>= 1) ++n;
+  return n;
+#endif
+}
+
 template <int N>
 inline int big_bitlen(const bigint<N>& a) noexcept {
-  if (a.n == 0) return 0;
-  int b = 0;
-  for (std::uint32_t top = a.w[a.n - 1]; top; top >>= 1) ++b;
-  return 32 * (a.n - 1) + b;
+  return a.n == 0 ? 0 : 32 * (a.n - 1) + bit_length(a.w[a.n - 1]);
 }
 
 /// m · 2^e, exactly.
@@ -662,20 +669,9 @@ inline void dy_set(dyadic<N>& r, T x) noexcept {
   r.m.s = (b >> (width - 1)) != 0 ? -1 : 1;
   r.e = e;
 }
-/// The number of significant bits of m (0 for m = 0).
-inline int bit_length(std::uint64_t m) noexcept {
-#if defined(__GNUC__) || defined(__clang__)
-  return m == 0 ? 0 : 64 - __builtin_clzll(m);
-#else
-  int n = 0;
-  for (; m != 0; m >>= 1) ++n;
-  return n;
-#endif
-}
-
-/// r = a + sb·b in 64-bit integers, when both significands have at most two limbs and the
-/// aligned magnitudes stay below 2^62 (so their sum is below 2^63). Returns false, r untouched,
-/// otherwise. Most sums of the exact path are of this kind: differences of two inputs, and sums
+/// r = a + sb·b for a, b ≠ 0 in 64-bit integers, when both significands have at most two limbs
+/// and the aligned magnitudes stay below 2^62 (so their sum is below 2^63). Returns false, r
+/// untouched, otherwise. Most sums of the exact path are of this kind: differences of two inputs, and sums
 /// of products of float inputs.
 template <int N>
 inline bool dy_add_small(dyadic<N>& r, const dyadic<N>& a, const dyadic<N>& b, int sb) noexcept {
@@ -684,12 +680,13 @@ inline bool dy_add_small(dyadic<N>& r, const dyadic<N>& a, const dyadic<N>& b, i
     return std::uint64_t(x.w[0]) | (x.n > 1 ? std::uint64_t(x.w[1]) << 32 : 0u);
   };
   std::uint64_t x = value(a.m), y = value(b.m);
-  const int d = a.e - b.e;  // align to the smaller exponent
+  // Align to the smaller exponent (x, y ≠ 0, so a bit length of at most 62 bounds the shift).
+  const int d = a.e - b.e;
   if (d >= 0) {
-    if (d > 61 || bit_length(x) + d > 62 || bit_length(y) > 62) return false;
+    if (bit_length(x) + d > 62 || bit_length(y) > 62) return false;
     x <<= d;
   } else {
-    if (-d > 61 || bit_length(y) - d > 62 || bit_length(x) > 62) return false;
+    if (bit_length(y) - d > 62 || bit_length(x) > 62) return false;
     y <<= -d;
   }
   const int sa = a.m.s, sy = b.m.s * sb;
@@ -921,8 +918,7 @@ inline T dy_round_quotient(const dyadic<N>& num, const dyadic<N>& den) noexcept 
   }
   const bool sticky = A.n != 0;
   const int E = num.e - den.e - sh;  // value = (q + frac) · 2^E
-  int L = 0;
-  for (std::uint64_t x = q; x; x >>= 1) ++L;
+  const int L = bit_length(q);
   const int x = L - 1 + E;  // exponent of the leading bit
   const int d = (x >= emin ? x : emin) - (p - 1) - E;  // quotient bits to drop, ≥ 2
   const T sign = (num.m.s * den.m.s) < 0 ? T(-1) : T(1);
