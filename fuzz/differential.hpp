@@ -29,7 +29,8 @@
 // tmin + Δt ≤ t* ≤ tmax − Δt the case must hit, and where t* < tmin − Δt − 2E or
 // t* > tmax + Δt + 2E it must miss. A watertight hit's t is within Δt + 2E (+ its rounding to T)
 // of the exact t where that is defined. Invariants (finite t in the interval, u, v ≥ 0, NaN is a
-// miss, ...) are the robustness target's.
+// miss, ...) are the robustness target's. The checks are run-time loops over options.hpp's tables
+// (fast_sets, set_of): only the kernel calls are compiled per option set.
 #pragma once
 
 #include <cmath>
@@ -98,42 +99,38 @@ void check_exact_vs_oracle(report& rep, const tri_input<T>& c, const rtri_oracle
   using Ed = rtri::edges;
   const bool on_boundary = d.v != verdict::invalid &&
                            (d.d.nu == 0 || d.d.nv == 0 || rtri_oracle::integer(d.d.det - d.d.nu - d.d.nv) == 0);
-  const auto one = [&](auto cc) {
-    constexpr rtri::cull cu = decltype(cc)::value;
+  const std::string verdict_text = std::string(" (oracle: ") + rtri_oracle::to_string(d.v) + ")";
+  const auto outputs = [&](const rtri::hit<T>& h, bool bary, const std::string& n) {
+    if (!h.hit) return;
+    rep.expect(bit_equal(h.t, d.t_rounded), n + ": t is the exact t correctly rounded (oracle " +
+                                                show_hit(rtri::hit<T>{true, d.t_rounded, d.u_rounded, d.v_rounded}) + ")");
+    if (bary) {
+      rep.expect(bit_equal(h.u, d.u_rounded) && bit_equal(h.v, d.v_rounded),
+                 n + ": u, v are the exact values correctly rounded (oracle " +
+                     show_hit(rtri::hit<T>{true, d.t_rounded, d.u_rounded, d.v_rounded}) + ")");
+    }
+  };
+  for (const rtri::cull cu : every_cull) {
     const bool want = exact_hit(d, cu) && std::isfinite(d.t_rounded);
-    const auto outputs = [&](const rtri::hit<T>& h, bool bary, const std::string& n) {
-      if (!h.hit) return;
-      rep.expect(bit_equal(h.t, d.t_rounded), n + ": t is the exact t correctly rounded (oracle " +
-                                                  show_hit(rtri::hit<T>{true, d.t_rounded, d.u_rounded, d.v_rounded}) + ")");
-      if (bary) {
-        rep.expect(bit_equal(h.u, d.u_rounded) && bit_equal(h.v, d.v_rounded),
-                   n + ": u, v are the exact values correctly rounded (oracle " +
-                       show_hit(rtri::hit<T>{true, d.t_rounded, d.u_rounded, d.v_rounded}) + ")");
-      }
-    };
-    using O = opts<M::exact, cu, E::relative>;
-    using OB = opts<M::exact, cu, E::relative, false>;
-    using U = opts<M::exact, cu, E::relative, true, true, Ed::unique>;
-    const rtri::hit<T> h = rtri::intersect<O>(c.r, c.v0, c.v1, c.v2);
-    const rtri::hit<T> hb = rtri::intersect<OB>(c.r, c.v0, c.v1, c.v2);
-    const rtri::hit<T> hu = rtri::intersect<U>(c.r, c.v0, c.v1, c.v2);
-    const std::string verdict_text = std::string(" (oracle: ") + rtri_oracle::to_string(d.v) + ")";
-    rep.expect(h.hit == want, options_name<O>() + ": " + show_hit(h) + ": the decision is the exact one" + verdict_text);
-    rep.expect(hb.hit == want, options_name<OB>() + ": " + show_hit(hb) + ": the decision is the exact one" + verdict_text);
-    outputs(h, true, options_name<O>() + ": " + show_hit(h));
-    outputs(hb, false, options_name<OB>() + ": " + show_hit(hb));
+    const option_set<T>& O = set_of<T>(M::exact, cu, E::relative);
+    const option_set<T>& OB = set_of<T>(M::exact, cu, E::relative, false);
+    const option_set<T>& U = set_of<T>(M::exact, cu, E::relative, true, true, Ed::unique);
+    const rtri::hit<T> h = O.intersect(c.r, c.v0, c.v1, c.v2);
+    const rtri::hit<T> hb = OB.intersect(c.r, c.v0, c.v1, c.v2);
+    const rtri::hit<T> hu = U.intersect(c.r, c.v0, c.v1, c.v2);
+    rep.expect(h.hit == want, O.name + ": " + show_hit(h) + ": the decision is the exact one" + verdict_text);
+    rep.expect(hb.hit == want, OB.name + ": " + show_hit(hb) + ": the decision is the exact one" + verdict_text);
+    outputs(h, true, O.name + ": " + show_hit(h));
+    outputs(hb, false, OB.name + ": " + show_hit(hb));
     if (!on_boundary) {
-      rep.expect(hu.hit == want, options_name<U>() + ": " + show_hit(hu) +
-                                     ": off the boundary the decision is the exact one" + verdict_text);
+      rep.expect(hu.hit == want, U.name + ": " + show_hit(hu) + ": off the boundary the decision is the exact one" +
+                                     verdict_text);
     } else {
-      rep.expect(!hu.hit || want, options_name<U>() + ": " + show_hit(hu) +
+      rep.expect(!hu.hit || want, U.name + ": " + show_hit(hu) +
                                       ": on the boundary a hit only where the closed triangle hits" + verdict_text);
     }
-    outputs(hu, true, options_name<U>() + ": " + show_hit(hu));
-  };
-  one(std::integral_constant<rtri::cull, rtri::cull::none>{});
-  one(std::integral_constant<rtri::cull, rtri::cull::back>{});
-  one(std::integral_constant<rtri::cull, rtri::cull::front>{});
+    outputs(hu, true, U.name + ": " + show_hit(hu));
+  }
 }
 
 // ---- fast mode ----------------------------------------------------------------------------------
@@ -144,22 +141,24 @@ struct fast_oracle {
   rtri_test::fast_analysis<T> a;
 };
 
-template <class O, class T>
-void check_fast_one(report& rep, const tri_input<T>& c, const rtri::hit<T>& h, const fast_oracle<T>& o,
+/// The claims about one fast-mode result h of option set o.
+template <class T>
+void check_fast_one(report& rep, const rtri::hit<T>& h, const fast_oracle<T>& o, const option_set<T>& set,
                     const std::string& where) {
   using rtri_test::abs;
-  const std::string n = options_name<O>() + where + ": " + show_hit(h);
+  const std::string n = set.name + where + ": " + show_hit(h);
   const auto& a = o.a;
-  const bool certain = a.hypothesis() && !a.band.any(O::epsilon);
-  const bool want = exact_hit(o.s, O::cull);
+  const bool certain = a.hypothesis() && !a.band.any(set.epsilon);
+  const bool want = exact_hit(o.s, set.cull);
   if (certain) {
     rep.expect(h.hit == want, n + ": outside the bands the decision is the exact one (oracle: " +
                                   rtri_oracle::to_string(o.s.v) + ")");
   }
   if (!h.hit) return;
-  const bool det_certain = a.hypothesis() && (O::epsilon == rtri::epsilon::relative || !a.band.det[static_cast<int>(O::epsilon)]);
-  if (det_certain && O::cull != rtri::cull::none) {
-    rep.expect(O::cull == rtri::cull::back ? o.s.x.det > 0 : o.s.x.det < 0,
+  const bool det_certain =
+      a.hypothesis() && (set.epsilon == rtri::epsilon::relative || !a.band.det[static_cast<int>(set.epsilon)]);
+  if (det_certain && set.cull != rtri::cull::none) {
+    rep.expect(set.cull == rtri::cull::back ? o.s.x.det > 0 : o.s.x.det < 0,
                n + ": a culled hit is on the right side of the exact det");
   }
   if (a.hypothesis() && a.band.quotients_defined) {
@@ -169,12 +168,11 @@ void check_fast_one(report& rep, const tri_input<T>& c, const rtri::hit<T>& h, c
                                    ", error " + show_rational<T>(err) + ", bound " + show_rational<T>(bound) + ")");
     };
     within(h.t, o.s.x.t, a.band.E_t, "t");
-    if (O::barycentrics) {
+    if (set.barycentrics) {
       within(h.u, o.s.x.u, a.band.E_u, "u");
       within(h.v, o.s.x.v, a.band.E_v, "v");
     }
   }
-  (void)c;
 }
 
 template <class T>
@@ -183,21 +181,19 @@ void check_fast_vs_oracle(report& rep, const tri_input<T>& c, const rtri_oracle:
   // hits (output bounds, culling side) or disagrees with the exact decision.
   bool need = false;
   const auto tri = rtri::precompute(c.v0, c.v1, c.v2);
-  for_each_fast([&](auto t) {
-    using O = typename decltype(t)::type;
-    const rtri::hit<T> h = rtri::intersect<O>(c.r, c.v0, c.v1, c.v2);
-    const rtri::hit<T> hp = rtri::intersect<O>(c.r, tri);
-    need = need || h.hit || hp.hit || h.hit != exact_hit(d, O::cull) || hp.hit != exact_hit(d, O::cull);
-  });
+  for (const option_set<T>& o : fast_sets<T>()) {
+    const rtri::hit<T> h = o.intersect(c.r, c.v0, c.v1, c.v2);
+    const rtri::hit<T> hp = o.intersect_precomputed(c.r, tri);
+    need = need || h.hit || hp.hit || h.hit != exact_hit(d, o.cull) || hp.hit != exact_hit(d, o.cull);
+  }
   if (!need || d.v == verdict::invalid) return;
   fast_oracle<T> o;
   o.s = rtri_oracle::solve(c.r, c.v0, c.v1, c.v2);
   o.a = rtri_test::analyse_fast(as_tri_case(c), o.s);
-  for_each_fast([&](auto t) {
-    using O = typename decltype(t)::type;
-    check_fast_one<O>(rep, c, rtri::intersect<O>(c.r, c.v0, c.v1, c.v2), o, "");
-    check_fast_one<O>(rep, c, rtri::intersect<O>(c.r, tri), o, " (precomputed)");
-  });
+  for (const option_set<T>& set : fast_sets<T>()) {
+    check_fast_one(rep, set.intersect(c.r, c.v0, c.v1, c.v2), o, set, "");
+    check_fast_one(rep, set.intersect_precomputed(c.r, tri), o, set, " (precomputed)");
+  }
 }
 
 // ---- watertight mode ----------------------------------------------------------------------------
@@ -315,15 +311,11 @@ void check_watertight_vs_oracle(report& rep, const tri_input<T>& c, const rtri_o
   using rtri_test::abs;
   bool any_hit = false;
   rtri::hit<T> hs[3], hbs[3];
-  const auto run = [&](auto cc) {
-    constexpr rtri::cull cu = decltype(cc)::value;
-    hs[static_cast<int>(cu)] = rtri::intersect<opts<M::watertight, cu, E::relative>>(c.r, c.v0, c.v1, c.v2);
-    hbs[static_cast<int>(cu)] = rtri::intersect<opts<M::watertight, cu, E::relative, false>>(c.r, c.v0, c.v1, c.v2);
+  for (const rtri::cull cu : every_cull) {
+    hs[static_cast<int>(cu)] = set_of<T>(M::watertight, cu, E::relative).intersect(c.r, c.v0, c.v1, c.v2);
+    hbs[static_cast<int>(cu)] = set_of<T>(M::watertight, cu, E::relative, false).intersect(c.r, c.v0, c.v1, c.v2);
     any_hit = any_hit || hs[static_cast<int>(cu)].hit;
-  };
-  run(std::integral_constant<rtri::cull, rtri::cull::none>{});
-  run(std::integral_constant<rtri::cull, rtri::cull::back>{});
-  run(std::integral_constant<rtri::cull, rtri::cull::front>{});
+  }
   const bool disagree = any_hit != (d.v == verdict::hit);
   if (!any_hit && !disagree) return;  // nothing to bound, nothing to explain
   const watertight_band<T> b = watertight_band_of(c, d);

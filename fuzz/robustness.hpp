@@ -20,6 +20,8 @@
 //     same t, u, v.
 // Bitwise comparisons between fast-mode option sets are made only on builds without FMA
 // contraction (options.hpp, fast_bitwise_across_calls).
+// The checks are run-time loops over options.hpp's tables (fast_sets, set_of): only the kernel
+// calls are compiled per option set.
 #pragma once
 
 #include <cmath>
@@ -74,12 +76,12 @@ long double range_slack(rtri::mode m) {
   return 8 * u;
 }
 
-/// The claims about one result h of option set O.
-template <class O, class T>
-void check_result(report& rep, const tri_input<T>& c, const input_facts<T>& f, const rtri::hit<T>& h,
-                  const std::string& where) {
-  const std::string w = options_name<O>() + where + ": " + show_hit(h) + ": ";
-  if (f.must_miss(O::mode, O::epsilon)) {
+/// The claims about one result h of option set o.
+template <class T>
+void check_result(report& rep, const tri_input<T>& c, const input_facts<T>& f, const option_set<T>& o,
+                  const rtri::hit<T>& h, const std::string& where) {
+  const std::string w = o.name + where + ": " + show_hit(h) + ": ";
+  if (f.must_miss(o.mode, o.epsilon)) {
     rep.expect(!h.hit, w + "NaN/Inf input, a NaN bound, an empty interval, a repeated vertex or a zero "
                            "direction is a miss");
   }
@@ -87,20 +89,20 @@ void check_result(report& rep, const tri_input<T>& c, const input_facts<T>& f, c
     rep.expect(std::isfinite(h.t) && h.t >= c.r.tmin && h.t <= c.r.tmax, w + "a hit has finite t in [tmin, tmax]");
     rep.expect(std::isfinite(h.u) && std::isfinite(h.v) && h.u >= 0 && h.v >= 0, w + "a hit has finite u, v >= 0");
     const long double s = static_cast<long double>(h.u) + static_cast<long double>(h.v);
-    rep.expect(s <= 1 + range_slack<T>(O::mode) + 0x1p-62L, w + "a hit has u + v <= 1 (+ the mode's slack)");
-    if (!O::barycentrics) rep.expect(h.u == 0 && h.v == 0, w + "barycentrics off reports u = v = 0");
+    rep.expect(s <= 1 + range_slack<T>(o.mode) + 0x1p-62L, w + "a hit has u + v <= 1 (+ the mode's slack)");
+    if (!o.barycentrics) rep.expect(h.u == 0 && h.v == 0, w + "barycentrics off reports u = v = 0");
   } else {
     rep.expect(h.t == 0 && h.u == 0 && h.v == 0, w + "a miss reports t = u = v = 0");
   }
 }
 
-/// Calls intersect<O> twice (determinism) and checks the result.
-template <class O, class T>
-rtri::hit<T> run(report& rep, const tri_input<T>& c, const input_facts<T>& f) {
-  const rtri::hit<T> h = rtri::intersect<O>(c.r, c.v0, c.v1, c.v2);
-  const rtri::hit<T> again = rtri::intersect<O>(c.r, c.v0, c.v1, c.v2);
-  rep.expect(same(h, again), options_name<O>() + ": the same input gives bitwise the same output");
-  check_result<O>(rep, c, f, h, "");
+/// Calls o's kernel twice (determinism) and checks the result.
+template <class T>
+rtri::hit<T> run(report& rep, const tri_input<T>& c, const input_facts<T>& f, const option_set<T>& o) {
+  const rtri::hit<T> h = o.intersect(c.r, c.v0, c.v1, c.v2);
+  const rtri::hit<T> again = o.intersect(c.r, c.v0, c.v1, c.v2);
+  rep.expect(same(h, again), o.name + ": the same input gives bitwise the same output");
+  check_result(rep, c, f, o, h, "");
   return h;
 }
 
@@ -119,61 +121,52 @@ void check_fast(report& rep, const tri_input<T>& c, const input_facts<T>& f) {
   using C = rtri::cull;
   using E = rtri::epsilon;
   const auto tri = rtri::precompute(c.v0, c.v1, c.v2);
-  for_each_fast([&](auto t) {
-    using O = typename decltype(t)::type;
-    const rtri::hit<T> h = run<O>(rep, c, f);
-    const rtri::hit<T> hp = rtri::intersect<O>(c.r, tri);
-    check_result<O>(rep, c, f, hp, " (precomputed)");
+  for (const option_set<T>& o : fast_sets<T>()) {
+    const rtri::hit<T> h = run(rep, c, f, o);
+    const rtri::hit<T> hp = o.intersect_precomputed(c.r, tri);
+    check_result(rep, c, f, o, hp, " (precomputed)");
     if (fast_bitwise_across_calls) {
-      rep.expect(same(h, hp), options_name<O>() + ": the precomputed overload gives the vertex overload's result");
+      rep.expect(same(h, hp), o.name + ": the precomputed overload gives the vertex overload's result");
       // barycentrics and reject_nonfinite (finite input) do not change the decision or t.
-      using Base = opts<M::fast, O::cull, O::epsilon>;
-      const rtri::hit<T> b = rtri::intersect<Base>(c.r, c.v0, c.v1, c.v2);
+      const option_set<T>& base = set_of<T>(M::fast, o.cull, o.epsilon);
+      const rtri::hit<T> b = base.intersect(c.r, c.v0, c.v1, c.v2);
       rep.expect(h.hit == b.hit && (!h.hit || h.t == b.t),
-                 options_name<O>() + ": barycentrics do not change the decision or t (vs " + options_name<Base>() + ")");
-      if (!f.nonfinite && O::barycentrics) {
-        rep.expect(same(h, b), options_name<O>() + ": reject_nonfinite changes nothing for finite input");
+                 o.name + ": barycentrics do not change the decision or t (vs " + base.name + ")");
+      if (!f.nonfinite && o.barycentrics) {
+        rep.expect(same(h, b), o.name + ": reject_nonfinite changes nothing for finite input");
       }
     }
-  });
+  }
   if (fast_bitwise_across_calls) {
-    const auto rel = [&](auto e) {
-      constexpr E eps = decltype(e)::value;
-      check_cull_relation(rep, rtri::intersect<opts<M::fast, C::none, eps>>(c.r, c.v0, c.v1, c.v2),
-                          rtri::intersect<opts<M::fast, C::back, eps>>(c.r, c.v0, c.v1, c.v2),
-                          rtri::intersect<opts<M::fast, C::front, eps>>(c.r, c.v0, c.v1, c.v2),
+    for (const E eps : {E::none, E::absolute, E::relative}) {
+      check_cull_relation(rep, set_of<T>(M::fast, C::none, eps).intersect(c.r, c.v0, c.v1, c.v2),
+                          set_of<T>(M::fast, C::back, eps).intersect(c.r, c.v0, c.v1, c.v2),
+                          set_of<T>(M::fast, C::front, eps).intersect(c.r, c.v0, c.v1, c.v2),
                           std::string("mode::fast epsilon::") + name_of(eps));
-    };
-    rel(std::integral_constant<E, E::none>{});
-    rel(std::integral_constant<E, E::absolute>{});
-    rel(std::integral_constant<E, E::relative>{});
+    }
   }
 }
 
 template <class T>
 void check_watertight(report& rep, const tri_input<T>& c, const input_facts<T>& f) {
   using M = rtri::mode;
-  using C = rtri::cull;
   using E = rtri::epsilon;
   rtri::hit<T> by_cull[3];
-  const auto one = [&](auto cc) {
-    constexpr C cu = decltype(cc)::value;
-    using O = opts<M::watertight, cu, E::relative>;
-    const rtri::hit<T> h = run<O>(rep, c, f);
+  for (const rtri::cull cu : every_cull) {
+    const option_set<T>& o = set_of<T>(M::watertight, cu, E::relative);
+    const rtri::hit<T> h = run(rep, c, f, o);
     by_cull[static_cast<int>(cu)] = h;
-    const std::string n = options_name<O>();
+    const std::string& n = o.name;
     // epsilon, absolute_epsilon and reject_nonfinite are ignored: bitwise the same results.
-    rep.expect(same(h, run<opts<M::watertight, cu, E::none>>(rep, c, f)), n + ": epsilon::none changes nothing");
-    rep.expect(same(h, run<opts<M::watertight, cu, E::absolute>>(rep, c, f)), n + ": epsilon::absolute changes nothing");
-    rep.expect(same(h, run<opts<M::watertight, cu, E::relative, true, false>>(rep, c, f)),
+    rep.expect(same(h, run(rep, c, f, set_of<T>(M::watertight, cu, E::none))), n + ": epsilon::none changes nothing");
+    rep.expect(same(h, run(rep, c, f, set_of<T>(M::watertight, cu, E::absolute))),
+               n + ": epsilon::absolute changes nothing");
+    rep.expect(same(h, run(rep, c, f, set_of<T>(M::watertight, cu, E::relative, true, false))),
                n + ": reject_nonfinite=false changes nothing");
-    const rtri::hit<T> nb = run<opts<M::watertight, cu, E::relative, false>>(rep, c, f);
+    const rtri::hit<T> nb = run(rep, c, f, set_of<T>(M::watertight, cu, E::relative, false));
     rep.expect(nb.hit == h.hit && nb.t == h.t && std::signbit(nb.t) == std::signbit(h.t),
                n + ": barycentrics off keeps the decision and t bitwise");
-  };
-  one(std::integral_constant<C, C::none>{});
-  one(std::integral_constant<C, C::back>{});
-  one(std::integral_constant<C, C::front>{});
+  }
   check_cull_relation(rep, by_cull[0], by_cull[1], by_cull[2], "mode::watertight");
 }
 
@@ -184,40 +177,33 @@ void check_exact(report& rep, const tri_input<T>& c, const input_facts<T>& f) {
   using E = rtri::epsilon;
   using Ed = rtri::edges;
   rtri::hit<T> closed[3], unique[3];
-  const auto one = [&](auto cc) {
-    constexpr C cu = decltype(cc)::value;
-    using O = opts<M::exact, cu, E::relative>;
-    using U = opts<M::exact, cu, E::relative, true, true, Ed::unique>;
-    using OB = opts<M::exact, cu, E::relative, false>;
-    using UB = opts<M::exact, cu, E::relative, false, true, Ed::unique>;
-    const rtri::hit<T> h = run<O>(rep, c, f), hu = run<U>(rep, c, f);
-    const rtri::hit<T> hb = run<OB>(rep, c, f), hub = run<UB>(rep, c, f);
+  for (const C cu : every_cull) {
+    const option_set<T>& O = set_of<T>(M::exact, cu, E::relative);
+    const option_set<T>& U = set_of<T>(M::exact, cu, E::relative, true, true, Ed::unique);
+    const option_set<T>& OB = set_of<T>(M::exact, cu, E::relative, false);
+    const option_set<T>& UB = set_of<T>(M::exact, cu, E::relative, false, true, Ed::unique);
+    const rtri::hit<T> h = run(rep, c, f, O), hu = run(rep, c, f, U);
+    const rtri::hit<T> hb = run(rep, c, f, OB), hub = run(rep, c, f, UB);
     closed[static_cast<int>(cu)] = h;
     unique[static_cast<int>(cu)] = hu;
-    const std::string n = options_name<O>();
+    const std::string& n = O.name;
     // The filter and the exact path agree bitwise.
-    rep.expect(same(h, rtri::detail::exact_slow<O>(c.r, c.v0, c.v1, c.v2)), n + ": the filter equals the exact path");
-    rep.expect(same(hu, rtri::detail::exact_slow<U>(c.r, c.v0, c.v1, c.v2)),
-               options_name<U>() + ": the filter equals the exact path");
-    rep.expect(same(hb, rtri::detail::exact_slow<OB>(c.r, c.v0, c.v1, c.v2)),
-               options_name<OB>() + ": the filter equals the exact path");
-    rep.expect(same(hub, rtri::detail::exact_slow<UB>(c.r, c.v0, c.v1, c.v2)),
-               options_name<UB>() + ": the filter equals the exact path");
+    rep.expect(same(h, O.exact_slow(c.r, c.v0, c.v1, c.v2)), n + ": the filter equals the exact path");
+    rep.expect(same(hu, U.exact_slow(c.r, c.v0, c.v1, c.v2)), U.name + ": the filter equals the exact path");
+    rep.expect(same(hb, OB.exact_slow(c.r, c.v0, c.v1, c.v2)), OB.name + ": the filter equals the exact path");
+    rep.expect(same(hub, UB.exact_slow(c.r, c.v0, c.v1, c.v2)), UB.name + ": the filter equals the exact path");
     // edges::unique is a tie-break of the closed triangle: a subset of its hits, same outputs.
-    if (hu.hit) rep.expect(same(h, hu), options_name<U>() + ": a unique-edges hit is a closed hit with the same t, u, v");
+    if (hu.hit) rep.expect(same(h, hu), U.name + ": a unique-edges hit is a closed hit with the same t, u, v");
     rep.expect(hb.hit == h.hit && hb.t == h.t && std::signbit(hb.t) == std::signbit(h.t),
                n + ": barycentrics off keeps the decision and t bitwise");
-    rep.expect(hub.hit == hu.hit && hub.t == hu.t, options_name<U>() + ": barycentrics off keeps the decision and t");
+    rep.expect(hub.hit == hu.hit && hub.t == hu.t, U.name + ": barycentrics off keeps the decision and t");
     if (cu == C::none) {
-      rep.expect(same(h, run<opts<M::exact, cu, E::none>>(rep, c, f)), n + ": epsilon::none changes nothing");
-      rep.expect(same(h, run<opts<M::exact, cu, E::absolute>>(rep, c, f)), n + ": epsilon::absolute changes nothing");
-      rep.expect(same(h, run<opts<M::exact, cu, E::relative, true, false>>(rep, c, f)),
+      rep.expect(same(h, run(rep, c, f, set_of<T>(M::exact, cu, E::none))), n + ": epsilon::none changes nothing");
+      rep.expect(same(h, run(rep, c, f, set_of<T>(M::exact, cu, E::absolute))), n + ": epsilon::absolute changes nothing");
+      rep.expect(same(h, run(rep, c, f, set_of<T>(M::exact, cu, E::relative, true, false))),
                  n + ": reject_nonfinite=false changes nothing");
     }
-  };
-  one(std::integral_constant<C, C::none>{});
-  one(std::integral_constant<C, C::back>{});
-  one(std::integral_constant<C, C::front>{});
+  }
   check_cull_relation(rep, closed[0], closed[1], closed[2], "mode::exact");
   check_cull_relation(rep, unique[0], unique[1], unique[2], "mode::exact edges::unique");
 }
