@@ -17,6 +17,7 @@ option(RTRI_BUILD_FUZZ     "Build rtri's fuzz targets (clang)" OFF)
 option(RTRI_BUILD_BENCH    "Build rtri's benchmarks"       OFF)
 option(RTRI_BUILD_EXAMPLES "Build rtri's examples"         ${PROJECT_IS_TOP_LEVEL})
 option(RTRI_BUILD_TOOLS    "With the tests: the measurement tools (failure_examples, accuracy_report) and their smoke runs" ON)
+option(RTRI_TEST_PROOFS     "With the tests: the Gappa proofs and the header's constants (proofs/check.sh)" ON)
 option(RTRI_INSTALL        "Generate rtri's install rules" ${PROJECT_IS_TOP_LEVEL})
 
 # ---- Install rules and package config: find_package(rtri CONFIG) ----------------------------

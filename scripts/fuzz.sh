@@ -18,8 +18,9 @@
 #   --coverage     no fuzzing: replay fuzz/corpus/<target>/ through a clang source-coverage build
 #                  (-fprofile-instr-generate -fcoverage-mapping) and print llvm-cov's region, line
 #                  and branch coverage of rtri.hpp per target
-#   --smoke        the CI smoke: 20 s per target, 1 job, no merge, seeded with the seed-* and
-#                  finding-* files only (ctest replays the whole corpus); fails on any finding
+#   --smoke        the CI smoke: 20 s per target, 1 job, the three targets at once (--parallel 3),
+#                  no merge, seeded with the seed-* and finding-* files only (ctest replays the
+#                  whole corpus); fails on any finding
 #
 # Each target runs from a scratch corpus seeded with fuzz/corpus/<target>/ and the dictionary
 # fuzz/specials.dict; afterwards the new inputs that add coverage are merged into
@@ -49,7 +50,7 @@ while (($#)); do
     --from-empty) from_empty=1; merge=0 ;;
     --coverage) coverage=1 ;;
     --no-merge) merge=0 ;;
-    --smoke) smoke=1; time_s=20; jobs=1; merge=0 ;;
+    --smoke) smoke=1; time_s=20; jobs=1; merge=0; parallel=3 ;;
     -h|--help) sed -n '2,/^set -uo/p' "$0" | sed '$d'; exit 0 ;;
     *) echo "fuzz.sh: unknown option $1" >&2; exit 2 ;;
   esac

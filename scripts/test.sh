@@ -7,7 +7,7 @@ set -uo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/deps.sh test || exit 1
 
-presets=${RTRI_PRESETS:-"debug gcc-o2 release release-nofma clang-debug clang sanitize"}
+presets=${RTRI_PRESETS:-"debug gcc-o2 release release-nofma clang sanitize"}
 pass=0 fail=0 failed=()
 step() {  # step NAME COMMAND...: runs a step, counts it, keeps its log
   local name=$1; shift

@@ -27,8 +27,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_replay/CMakeLists.txt)
 endif()
 
 # The machine-checked error bounds: every Gappa script passes, and the header's constants are
-# the proven ones (or weaker).
-if(EXISTS ${PROJECT_SOURCE_DIR}/proofs/check.sh)
+# the proven ones (or weaker). Nothing in it depends on the compiler or its flags, so CI runs it
+# in one preset (debug); the others set RTRI_TEST_PROOFS=OFF.
+if(RTRI_TEST_PROOFS AND EXISTS ${PROJECT_SOURCE_DIR}/proofs/check.sh)
   add_test(NAME proofs.gappa COMMAND bash ${PROJECT_SOURCE_DIR}/proofs/check.sh ${PROJECT_SOURCE_DIR})
 endif()
 
