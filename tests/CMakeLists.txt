@@ -28,7 +28,7 @@ endif()
 
 # The machine-checked error bounds: every Gappa script passes, and the header's constants are
 # the proven ones (or weaker). Nothing in it depends on the compiler or its flags, so CI runs it
-# in one preset (debug); the others set RTRI_TEST_PROOFS=OFF.
+# in one preset (debug sets RTRI_TEST_PROOFS=ON over the presets' base, which sets it OFF).
 if(RTRI_TEST_PROOFS AND EXISTS ${PROJECT_SOURCE_DIR}/proofs/check.sh)
   add_test(NAME proofs.gappa COMMAND bash ${PROJECT_SOURCE_DIR}/proofs/check.sh ${PROJECT_SOURCE_DIR})
 endif()
