@@ -100,10 +100,12 @@
 //    and t, u, v are within the bounds E_t, E_u, E_v derived there, provided no intermediate
 //    overflows or underflows. The bounds hold under -ffp-contract=fast and =off.
 //  * Exact mode: the decision is the exact one for every finite input (huge, tiny and subnormal
-//    included), under every cull option and interval; t, u, v are correctly rounded. The exact
-//    fallback runs only when the filter cannot certify a sign or a rounding; it uses about
+//    included), under every cull option and interval; t, u, v are correctly rounded. What the
+//    double filter cannot certify goes to a double-word stage (about 2^-94 of the magnitudes;
+//    it decides rays near an edge, slivers, far triangles), and what that cannot certify (exact
+//    zeros, disparate magnitudes, roundings next to a tie) to the exact path, which uses about
 //    60 KiB of stack for double input and 6 KiB for float. Define RTRI_FALLBACK_COUNTER as an
-//    integer lvalue to count its calls.
+//    integer lvalue to count the exact path's calls.
 //  * -ffast-math / -ffinite-math-only let the compiler delete the NaN and Inf checks: this
 //    header refuses to compile under them unless RTRI_ALLOW_FAST_MATH is defined, in which
 //    case the guarantees about NaN and Inf input are void.
@@ -1068,6 +1070,10 @@ inline double maxabs(const vec3<T>& a) noexcept {
   return m > z ? m : z;
 }
 
+/// The double-word stage, then the exact path (defined below, after the double-word helpers).
+template <class O, class T>
+hit<T> exact_undecided(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1, const vec3<T>& v2) noexcept;
+
 /// Exact mode, float input. The filter evaluates the worked example's solve in double, where
 /// every rounding obeys the standard model (no underflow, no overflow: proofs/06-exact.md
 /// § 6.1.1), so |fl(x) − x| ≤ bound certifies sign(fl(x)) = sign(x) whenever |fl(x)| > bound.
@@ -1163,11 +1169,11 @@ RTRI_INLINE hit<float> exact_kernel_float(const ray<float>& r, const vec3<float>
 
   // The certain miss of § 6.2 is cd & (!side | edges_out | (det_well & t_out)); its first two
   // members returned above, so what is left is a certified t outside the interval (det_well
-  // implies cd). A hit is certain when every member is certified true. Neither: the exact path
-  // decides (rare, so that branch is predictable).
+  // implies cd). A hit is certain when every member is certified true. Neither: the double-word
+  // stage, then the exact path, decide (rare, so that branch is predictable).
   const bool certain_hit = det_well & side & edges_in & t_in;
   if (det_well & t_out) return miss;
-  if (!certain_hit) return exact_slow<O>(r, v0, v1, v2);
+  if (!certain_hit) return exact_undecided<O>(r, v0, v1, v2);
 
   float t = 0, u = 0, v = 0;
   bool ok = rounded(te, t);
@@ -1175,7 +1181,7 @@ RTRI_INLINE hit<float> exact_kernel_float(const ray<float>& r, const vec3<float>
     ok = ok & rounded(enclose(k.nu, Bu), u);
     ok = ok & rounded(enclose(k.nv, Bv), v);
   }
-  if (!ok) return exact_slow<O>(r, v0, v1, v2);  // a rounding not certified
+  if (!ok) return exact_undecided<O>(r, v0, v1, v2);  // a rounding not certified
   // An exact t beyond float's range rounds to ±inf: a miss (only with tmax = +inf or tmin = −inf).
   const bool h = std::fabs(t) <= std::numeric_limits<float>::max();
   return hit<float>{h, h ? t : 0.0f, h ? u : 0.0f, h ? v : 0.0f};
@@ -1256,7 +1262,14 @@ RTRI_INLINE dw dw_dot(const vec3<double>& Wh, const vec3<double>& Wl, const dw3&
 /// rounded to double, into out. Returns false, leaving out unspecified, when it cannot certify
 /// the rounding: det's relative error above 2^-10, |q0| outside [2^-900, 2^900], or the
 /// enclosure straddling a rounding boundary (§ 6.3b, Theorem R2).
-RTRI_INLINE bool dw_round_quotient(dw n, double Bn, dw d, double Bd, double& out) noexcept {
+/// The parts of that quotient: q0 and ylo = fl(q1 − E), yhi = fl(q1 + E), with the exact sums
+/// q0 + ylo ≤ x/det ≤ q0 + yhi whenever ok, which holds when det's relative error is at most
+/// 2^-10 and |q0| is in [2^-900, 2^900] (Theorem R2, step 5, which needs no more).
+struct dw_quot {
+  double q0, ylo, yhi;
+  bool ok;
+};
+RTRI_INLINE dw_quot dw_quotient(dw n, double Bn, dw d, double Bd) noexcept {
   const dw N = two_sum(n.hi, n.lo), Dd = two_sum(d.hi, d.lo);  // renormalised, same values
   const double q0 = N.hi / Dd.hi;
   const double aq = std::fabs(q0), ad = std::fabs(Dd.hi);
@@ -1265,12 +1278,221 @@ RTRI_INLINE bool dw_round_quotient(dw n, double Bn, dw d, double Bd, double& out
   const double R = ((N.hi - p.hi) - p.lo) + (N.lo - q0 * Dd.lo);
   const double q1 = R / Dd.hi;
   const double E = (Bn + aq * Bd) * (bounds::exact_output_slack / ad) + bounds::exact_dw_rel * aq;
-  const double lo = q0 + (q1 - E), hi = q0 + (q1 + E);
+  const bool ok = (Bd <= 0x1p-10 * ad) & (aq >= 0x1p-900) & (aq <= 0x1p900);
+  return {q0, q1 - E, q1 + E, ok};
+}
+RTRI_INLINE bool dw_round_quotient(dw n, double Bn, dw d, double Bd, double& out) noexcept {
+  const dw_quot q = dw_quotient(n, Bn, d, Bd);
+  const double lo = q.q0 + q.ylo, hi = q.q0 + q.yhi;
   std::uint64_t blo, bhi;
   std::memcpy(&blo, &lo, sizeof lo);
   std::memcpy(&bhi, &hi, sizeof hi);
   out = lo;
-  return (Bd <= 0x1p-10 * ad) & (aq >= 0x1p-900) & (aq <= 0x1p900) & (blo == bhi);
+  return q.ok & (blo == bhi);
+}
+
+/// A positive normal float, given by its bits, as a double, by integer operations only: no
+/// conversion a compiler could fold into its neighbours (GCC 12's SLP round-trip defect).
+inline double float_bits_to_double(std::uint32_t fb) noexcept {
+  const std::uint64_t e = (fb >> 23) & 0xffu, m = fb & 0x7fffffu;
+  const std::uint64_t bits = ((e - 127 + 1023) << 52) | (m << 29);
+  double x;
+  std::memcpy(&x, &bits, sizeof x);
+  return x;
+}
+/// The exact x/det of a dw_quotient q correctly rounded to float, into out (§ 6.3d, Lemma F):
+/// true when the enclosure [q0 + ylo, q0 + yhi] lies strictly between the two midpoints around
+/// f = float(q0), so that every value in it rounds to f. False, out unspecified, when q is not
+/// ok, |q0| is outside [2^-120, 2^126], or the enclosure reaches a midpoint.
+inline bool dw_round_quotient_float(const dw_quot& q, float& out) noexcept {
+  const bool neg = q.q0 < 0;  // work on |x/det|: the enclosure of −x/det is [−q0 − yhi, −q0 − ylo]
+  const double a = neg ? -q.q0 : q.q0, ylo = neg ? -q.yhi : q.ylo, yhi = neg ? -q.ylo : q.yhi;
+  if (!(q.ok & (a >= 0x1p-120) & (a <= 0x1p126))) return false;
+  const float f = static_cast<float>(a);
+  std::uint32_t fb;
+  std::memcpy(&fb, &f, sizeof f);
+  const double fd = float_bits_to_double(fb);
+  // The midpoints to the neighbouring floats (exact: a sum of two adjacent floats has at most 26
+  // significant bits), and the distances to them, exact by Sterbenz's lemma once mlo ≤ a ≤ mhi
+  // (mhi < 2·mlo). a + ylo > mlo ⇔ (a − mlo) > −ylo, a comparison of doubles; likewise at mhi.
+  const double mlo = (fd + float_bits_to_double(fb - 1)) * 0.5;
+  const double mhi = (fd + float_bits_to_double(fb + 1)) * 0.5;
+  out = neg ? -f : f;
+  // mlo ≤ a ≤ mhi (so the two differences are exact by Sterbenz, however f was obtained).
+  return (a >= mlo) & (a <= mhi) & (a - mlo > -ylo) & (mhi - a > yhi);
+}
+
+/// The exponent e with x an odd multiple of 2^e, for finite x ≠ 0, read from x's bits (as dy_set).
+template <class T>
+inline int low_bit_exponent(T x) noexcept {
+  using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+  constexpr int p = std::numeric_limits<T>::digits;  // 24 or 53, with the hidden bit
+  constexpr int bias = std::numeric_limits<T>::max_exponent - 1;
+  U b;
+  std::memcpy(&b, &x, sizeof b);
+  const U frac = b & ((U(1) << (p - 1)) - 1);
+  const int be = static_cast<int>((b >> (p - 1)) & ((U(1) << (sizeof(T) * 8 - p)) - 1));
+  const std::uint64_t m = be == 0 ? frac : (frac | (U(1) << (p - 1)));
+  return (be == 0 ? 1 : be) - bias - (p - 1) + trailing_zeros(m);
+}
+
+/// The double-word decision stage (proofs/06-exact.md § 6.3d), for input the filter left
+/// undecided: the signs of det, u·det, v·det and w·det from double-words within 2·exact_dw·M of
+/// the exact values (Lemma DW, now also for w·det = D·((v2 − S) × (v1 − S))); a value whose
+/// double-word and bound lie below 2^(3k), every coordinate being a multiple of 2^k, is exactly
+/// 0 (Lemma Z); t's position against [tmin, tmax] from its double-word quotient (Theorem R2).
+/// Returns true with the exact result in h when the decision and, on a hit, every output's
+/// rounding to T are certified; false leaves the input to exact_slow (non-finite input, NaN or
+/// empty interval, norms or magnitude products outside [2^-500, 2^150], a value it can neither
+/// sign nor prove zero, a zero edge under edges::unique, t on an interval end).
+template <class O, class T>
+RTRI_COLD bool dw_stage(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1, const vec3<T>& v2,
+                        hit<T>& h) noexcept {
+  using W = double;
+  const hit<T> miss{false, T(0), T(0), T(0)};
+  if (!all_finite(r, v0, v1, v2)) return false;
+  const W tmin = r.tmin, tmax = r.tmax;
+  if (!(tmin <= tmax)) return false;
+  auto wide = [](const vec3<T>& p) { return vec3<W>{W(p.x), W(p.y), W(p.z)}; };
+  const vec3<W> S = wide(r.origin), D = wide(r.dir), A = wide(v0), B1 = wide(v1), C1 = wide(v2);
+  // Each difference exactly, as hi + lo (Lemma TS; nothing overflows once |hi| ≤ 2^150).
+  struct pair3 {
+    vec3<W> h, l;
+  };
+  auto diff = [](const vec3<W>& x, const vec3<W>& y) -> pair3 {
+    const dw px = two_sum(x.x, -y.x), py = two_sum(x.y, -y.y), pz = two_sum(x.z, -y.z);
+    return {{px.hi, py.hi, pz.hi}, {px.lo, py.lo, pz.lo}};
+  };
+  const pair3 e0 = diff(B1, A), e1 = diff(C1, A), b = diff(S, A), bs = diff(B1, S), cs = diff(C1, S);
+  const W mD = maxabs(D), m0 = maxabs(e0.h), m1 = maxabs(e1.h), mb = maxabs(b.h);
+  const W mB = maxabs(bs.h), mC = maxabs(cs.h);
+  // v1 = v0, v2 = v0 or D = 0 (a hi part fl(x − y) is 0 only for x = y): det = 0, a miss.
+  if ((m0 == W(0)) | (m1 == W(0)) | (mD == W(0))) {
+    h = miss;
+    return true;
+  }
+  // M_x = m_W·(m_Y·m_Z) for x = W·(Y × Z), as in the filter; M_w for w·det = D·((v2−S) × (v1−S)).
+  const W p1 = mD * m1, p2 = mb * m0, p3 = mC * mB;
+  const W Md = m0 * p1, Mu = mb * p1, Mv = mD * p2, Mt = m1 * p2, Mw = mD * p3;
+  constexpr W big = 0x1p150, small = 0x1p-500;
+  const bool norms_ok = (mD <= big) & (m0 <= big) & (m1 <= big) & (mb <= big) & (mB <= big) & (mC <= big);
+  const bool products_ok = (Md >= small) & (Mu >= small) & (Mv >= small) & (Mt >= small) & (Mw >= small);
+  if (!(norms_ok & products_ok)) return false;
+  // Lemma Z: every coordinate is a multiple of 2^k, so det, u·det, v·det, w·det are multiples of
+  // 2^3k; Zq = 2^min(3k, 1000), or 0 (no zero is proven) when 3k < −1000. Computed only when a
+  // value cannot be signed (most calls sign every value).
+  W Zq = -1;  // not yet computed
+  auto lattice = [&]() -> W {
+    int k = std::numeric_limits<int>::max();
+    for (const vec3<T>* v : {&r.origin, &r.dir, &v0, &v1, &v2}) {
+      for (const T x : {v->x, v->y, v->z}) {
+        if (x != T(0)) {
+          const int kx = low_bit_exponent(x);
+          k = kx < k ? kx : k;
+        }
+      }
+    }
+    const int k3 = 3 * k;  // k is in [−1074, 971] here (D ≠ 0): no overflow
+    if (k3 < -1000) return W(0);
+    const std::uint64_t bits = static_cast<std::uint64_t>(1023 + (k3 < 1000 ? k3 : 1000)) << 52;
+    W z;
+    std::memcpy(&z, &bits, sizeof z);
+    return z;
+  };
+  // +1 or −1: the certified sign (Lemma DS); 0: exactly zero (Lemma Z); 2: neither.
+  auto classify = [&](dw x, W M) -> int {
+    const dw n = two_sum(x.hi, x.lo);
+    const W B2 = (2 * bounds::exact_dw) * M;
+    if (n.hi > B2) return 1;
+    if (n.hi < -B2) return -1;
+    if (Zq < W(0)) Zq = lattice();
+    return std::fabs(n.hi) + 2 * B2 < Zq ? 0 : 2;
+  };
+  const vec3<W> zero{W(0), W(0), W(0)};
+  const dw3 P = dw_cross<false>(D, zero, e1.h, e1.l);  // D × e1
+  const dw det = dw_dot<true>(e0.h, e0.l, P);
+  const int cd = classify(det, Md);
+  if (cd == 0) {  // det = 0: parallel, in the plane, or zero area
+    h = miss;
+    return true;
+  }
+  if (cd == 2) return false;
+  bool side = true;
+  if constexpr (O::cull == cull::back) side = cd > 0;
+  if constexpr (O::cull == cull::front) side = cd < 0;
+  const dw3 Q = dw_cross<true>(b.h, b.l, e0.h, e0.l);    // b × e0
+  const dw3 X = dw_cross<true>(cs.h, cs.l, bs.h, bs.l);  // (v2 − S) × (v1 − S)
+  const dw nu = dw_dot<true>(b.h, b.l, P);
+  const dw nv = dw_dot<false>(D, zero, Q);
+  const dw nw = dw_dot<false>(D, zero, X);
+  // Edge classes relative to det's sign: a certified sign times cd; 0 and 2 stay.
+  auto rel = [cd](int c) { return ((c == 1) | (c == -1)) ? c * cd : c; };
+  const int su = rel(classify(nu, Mu)), sv = rel(classify(nv, Mv)), sw = rel(classify(nw, Mw));
+  if ((!side) | (su == -1) | (sv == -1) | (sw == -1)) {
+    h = miss;
+    return true;
+  }
+  if ((su == 2) | (sv == 2) | (sw == 2)) return false;
+  if constexpr (O::edges == edges::unique) {
+    if ((su == 0) | (sv == 0) | (sw == 0)) return false;  // the tie-break: exact_slow
+  }
+  // Every edge is ≥ 0 (closed) or > 0 (unique). t = n_t/det lies between the exact sums
+  // q0 + ylo and q0 + yhi (Theorem R2, steps 0–5), compared with tmin and tmax exactly.
+  const W Bd = bounds::exact_dw * Md;
+  const dw nt = dw_dot<true>(e1.h, e1.l, Q);
+  const dw_quot qt = dw_quotient(nt, bounds::exact_dw * Mt, det, Bd);
+  if (!qt.ok) return false;
+  // sign((q0 + y) − e) for the exact sum q0 + y and a double e (±inf allowed), 0 when unknown:
+  // from the exact difference q0 − e when Sterbenz's lemma makes it a double (q0 and e of one
+  // sign, within a factor 2), otherwise from the rounded sum, which keeps its order against e
+  // (monotonicity). The first resolves t next to an end, where fl(q0 + y) = e.
+  auto side_of = [](W q0, W y, W e) -> int {
+    const W aq = std::fabs(q0), ae = std::fabs(e);
+    const bool sterbenz = ((q0 > W(0)) == (e > W(0))) & (ae * W(0.5) <= aq) & (aq <= ae * W(2));
+    const W d = sterbenz ? q0 - e : q0 + y, c = sterbenz ? -y : e;
+    return d > c ? 1 : (d < c ? -1 : 0);
+  };
+  if (side_of(qt.q0, qt.yhi, tmin) < 0 || side_of(qt.q0, qt.ylo, tmax) > 0) {
+    h = miss;  // t ≤ q0 + yhi < tmin, or t ≥ q0 + ylo > tmax
+    return true;
+  }
+  if (!(side_of(qt.q0, qt.ylo, tmin) > 0 && side_of(qt.q0, qt.yhi, tmax) < 0)) return false;
+  const W tlo = qt.q0 + qt.ylo, thi = qt.q0 + qt.yhi;
+  // A certain hit: its outputs, when their rounding to T is certified. A zero weight is +0.
+  T t = 0, u = 0, v = 0;
+  bool ok;
+  if constexpr (std::is_same_v<T, float>) {
+    ok = dw_round_quotient_float(qt, t);
+    if constexpr (O::barycentrics) {
+      if (su != 0) ok = ok & dw_round_quotient_float(dw_quotient(nu, bounds::exact_dw * Mu, det, Bd), u);
+      if (sv != 0) ok = ok & dw_round_quotient_float(dw_quotient(nv, bounds::exact_dw * Mv, det, Bd), v);
+    }
+  } else {
+    std::uint64_t blo, bhi;
+    std::memcpy(&blo, &tlo, sizeof tlo);
+    std::memcpy(&bhi, &thi, sizeof thi);
+    t = tlo;
+    ok = blo == bhi;
+    if constexpr (O::barycentrics) {
+      if (su != 0) ok = ok & dw_round_quotient(nu, bounds::exact_dw * Mu, det, Bd, u);
+      if (sv != 0) ok = ok & dw_round_quotient(nv, bounds::exact_dw * Mv, det, Bd, v);
+    }
+  }
+  if (!ok) return false;
+  h = hit<T>{true, t, u, v};
+  return true;
+}
+
+/// What exact mode runs when its filter cannot certify: the double-word stage, then, if that
+/// cannot either, the exact path. Out of line: the kernel's loop keeps only the call.
+template <class O, class T>
+RTRI_COLD hit<T> exact_undecided(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1,
+                                 const vec3<T>& v2) noexcept {
+#if !defined(__FAST_MATH__) && !defined(__ASSOCIATIVE_MATH__) && !defined(__NO_SIGNED_ZEROS__)
+  hit<T> h{false, T(0), T(0), T(0)};
+  if (dw_stage<O>(r, v0, v1, v2, h)) return h;
+#endif
+  return exact_slow<O>(r, v0, v1, v2);
 }
 
 /// Exact mode, double input: the same filter with underflow and overflow accounted for
@@ -1378,6 +1600,12 @@ RTRI_INLINE hit<double> exact_kernel_double(const ray<double>& r, const vec3<dou
     }
     if (ok) return hit<T>{true, t, u, v};
   }
+  // Undecided by the filter: the double-word decision stage (§ 6.3d), when the input is in its
+  // range (input at extreme scales is rescaled first, and meets the stage there).
+  if ((!certain_hit) & dw_in_range) {
+    hit<T> h{false, T(0), T(0), T(0)};
+    if (dw_stage<O>(r, v0, v1, v2, h)) return h;
+  }
   // Input at extreme scales is first rescaled by a power of two (exact_rescaled, § 6.3c).
   if constexpr (!Rescaled) return exact_rescaled<O>(r, v0, v1, v2);
 #endif
@@ -1431,7 +1659,8 @@ RTRI_COLD hit<double> exact_rescaled(const ray<double>& r, const vec3<double>& v
   return exact_kernel_double<O, true>(rs, a, b, d);
 }
 
-/// Exact mode: the filter for T's input, then the exact path when it cannot certify.
+/// Exact mode: the filter for T's input, then the double-word stage and the exact path when it
+/// cannot certify.
 template <class O, class T>
 RTRI_INLINE hit<T> exact_kernel(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1,
                                 const vec3<T>& v2) noexcept {

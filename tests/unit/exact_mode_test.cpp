@@ -262,9 +262,9 @@ TEST(ExactModeDouble, IntervalBoundsScaleTheUnderflowTermOfTheFilter) {
 // ---- Double input: outputs from the double-word stage (proofs/06-exact.md § 6.3b) -----------
 
 // The exact path's calls made by one intersect() call.
-template <class O>
-long exact_path_calls(const rtri::ray<double>& r, const V<double>& a, const V<double>& b,
-                      const V<double>& c, rtri::hit<double>& h) {
+template <class O, class T>
+long exact_path_calls(const rtri::ray<T>& r, const V<T>& a, const V<T>& b, const V<T>& c,
+                      rtri::hit<T>& h) {
   const long before = g_exact_path_calls;
   h = rtri::intersect<O>(r, a, b, c);
   return g_exact_path_calls - before;
@@ -344,6 +344,166 @@ TEST(ExactModeDouble, AnInexactRescalingIsNotUsed) {
   EXPECT_TRUE(h.hit);
   EXPECT_EQ(h.hit, s.hit);
   EXPECT_EQ(h.t, s.t) << show(h);
+  EXPECT_EQ(h.u, s.u) << show(h);
+  EXPECT_EQ(h.v, s.v) << show(h);
+}
+
+// ---- Undecided by the filter: the double-word decision stage (proofs/06-exact.md § 6.3d) ----
+
+// The ray along +z from (1/4, y, −1) and the triangle (0,0,0), (1,0,0), (0,1,0): exactly
+// t = 1, u = 1/4, v = y, and v·det = y, far below the filter's bound (about 2^-47 here). The
+// stage decides the sign of y either way; on the hit it certifies t, and the rounding of v to
+// float (its error bound, 2^-94 against v = 2^-60, is far below half a float's ulp, though not
+// below half a double's: a double v = 2^-60 takes the exact path for its rounding).
+struct exact_t_only : exact {
+  static constexpr bool barycentrics = false;
+};
+template <class O, class T>
+void expect_edge_decided_by_the_double_word_stage() {
+  const V<T> v0{0, 0, 0}, v1{1, 0, 0}, v2{0, 1, 0};
+  for (const T y : {T(0x1p-60), T(-0x1p-60)}) {
+    const rtri::ray<T> r{{T(0.25), y, T(-1)}, {0, 0, 1}};
+    rtri::hit<T> h;
+    EXPECT_EQ(exact_path_calls<O>(r, v0, v1, v2, h), 0) << show_case(r, v0, v1, v2);
+    EXPECT_EQ(h.hit, y > 0) << show_case(r, v0, v1, v2);
+    if (y > 0) {
+      EXPECT_EQ(h.t, T(1)) << show(h);
+      if (O::barycentrics) {
+        EXPECT_EQ(h.u, T(0.25)) << show(h);
+        EXPECT_EQ(h.v, y) << show(h);
+      }
+    }
+  }
+}
+TEST(ExactModeDoubleWordStage, AnEdgeWithinTheFiltersBoundIsDecidedWithoutTheExactPathFloat) {
+  expect_edge_decided_by_the_double_word_stage<exact, float>();
+}
+TEST(ExactModeDoubleWordStage, AnEdgeWithinTheFiltersBoundIsDecidedWithoutTheExactPathDouble) {
+  expect_edge_decided_by_the_double_word_stage<exact_t_only, double>();
+}
+
+// The same ray through the edge itself: v·det = 0 exactly. Every coordinate is a multiple of
+// 2^-2, so a non-zero v·det would be at least 2^-6 in magnitude; the stage's double-word and
+// bound lie far below, which proves the zero (Lemma Z): a hit, v = +0, without the exact path.
+// edges::unique needs the tie-break, which only the exact path has.
+template <class T>
+void expect_lattice_zero_decided_by_the_stage() {
+  const V<T> v0{0, 0, 0}, v1{1, 0, 0}, v2{0, 1, 0};
+  const rtri::ray<T> r{{T(0.25), T(0), T(-1)}, {0, 0, 1}};
+  rtri::hit<T> h;
+  EXPECT_EQ(exact_path_calls<exact>(r, v0, v1, v2, h), 0);
+  ASSERT_TRUE(h.hit);  // the closed triangle
+  EXPECT_EQ(h.t, T(1)) << show(h);
+  EXPECT_EQ(h.u, T(0.25)) << show(h);
+  EXPECT_EQ(h.v, T(0)) << show(h);
+  EXPECT_FALSE(std::signbit(h.v)) << show(h);
+  EXPECT_EQ(exact_path_calls<exact_unique>(r, v0, v1, v2, h), 1);
+}
+TEST(ExactModeDoubleWordStage, AZeroOnACoarseLatticeIsProvenWithoutTheExactPathFloat) {
+  expect_lattice_zero_decided_by_the_stage<float>();
+}
+TEST(ExactModeDoubleWordStage, AZeroOnACoarseLatticeIsProvenWithoutTheExactPathDouble) {
+  expect_lattice_zero_decided_by_the_stage<double>();
+}
+
+// The same zero with v2 lifted by `tiny` (the ray still meets the edge, v = 0): the lattice is
+// now 2^-140 (float) or 2^-400 (double) fine, too fine for the stage's bound to prove a zero, so
+// the exact path decides.
+template <class T>
+void expect_fine_lattice_zero_goes_to_the_exact_path(T tiny) {
+  const V<T> v0{0, 0, 0}, v1{1, 0, 0}, v2{0, 1, tiny};
+  const rtri::ray<T> r{{T(0.25), T(0), T(-1)}, {0, 0, 1}};
+  rtri::hit<T> h;
+  EXPECT_EQ(exact_path_calls<exact>(r, v0, v1, v2, h), 1);
+  ASSERT_TRUE(h.hit);
+  EXPECT_EQ(h.v, T(0)) << show(h);
+}
+TEST(ExactModeDoubleWordStage, AZeroOnAFineLatticeGoesToTheExactPathFloat) {
+  expect_fine_lattice_zero_goes_to_the_exact_path<float>(0x1p-140f);
+}
+TEST(ExactModeDoubleWordStage, AZeroOnAFineLatticeGoesToTheExactPathDouble) {
+  expect_fine_lattice_zero_goes_to_the_exact_path<double>(0x1p-400);
+}
+
+// Lemma Z at its limit (found by review fuzzing): unimodular float scenes whose weight u is a
+// non-zero value just above the bound that the lattice would prove zero one bit coarser. A
+// lattice exponent one too high reports u = +0; the right one leaves these to the exact path.
+TEST(ExactModeDoubleWordStage, ANonZeroWeightAtTheLatticesLimitIsNotProvenZero) {
+  struct scene {
+    rtri::ray<float> r;
+    V<float> a, b, c;
+    float t, u, v;
+  };
+  const scene cases[] = {
+      {{{0x1p+2f, -0x1p+3f, 0}, {-0x1p+0f, 0x1p+47f, 0x1.8p+48f}},
+       {0x1p+2f, 0x1.72152p+22f, 0x1.a3abfcp+22f},
+       {-0x1.8e858p+18f, 0x1.9db09cp+22f, -0x1.3f193cp+22f},
+       {0x1p+2f, -0x1.e2b57p+20f, -0x1.11b178p+21f},
+       0x1.1e421ap-71f, 0x1.6fc42ap-90f, 0x1.8219b2p-1f},
+      {{{-0x1.8p-148f, 0x1p-149f, 0x1.cp-147f}, {-0x1.4p-102f, 0x1p-104f, 0x1p-149f}},
+       {0x1.9c5714p-127f, 0x1.dc168p-127f, 0x1.cp-147f},
+       {-0x1.47b09cp-127f, -0x1.25a8p-133f, 0x1.9d6504p-127f},
+       {-0x1.3e81ap-129f, -0x1.6fbfp-129f, 0x1.cp-147f},
+       0x1.3ab0b6p-71f, 0x1.85c0a8p-94f, 0x1.ad2192p-1f},
+  };
+  for (const scene& k : cases) {
+    const rtri::hit<float> h = rtri::intersect<exact>(k.r, k.a, k.b, k.c);
+    ASSERT_TRUE(h.hit) << show_case(k.r, k.a, k.b, k.c);
+    EXPECT_EQ(h.t, k.t) << show(h);
+    EXPECT_EQ(h.u, k.u) << show(h);
+    EXPECT_EQ(h.v, k.v) << show(h);
+    const rtri::hit<float> s = rtri::detail::exact_slow<exact>(k.r, k.a, k.b, k.c);
+    EXPECT_EQ(h.u, s.u) << show(s);
+  }
+}
+
+// t = 1.375 + 2^-70 (the plane z = 2^-68·y met at y = 1/4 from z = −1.375): the double nearest its
+// enclosure's ends is 1.375 itself, so only the exact difference q0 − tmin (Sterbenz) places t
+// against an end of 1.375. Above tmin = 1.375: a hit; above tmax = 1.375: a miss; no exact path.
+TEST(ExactModeDoubleWordStage, ATNextToAnIntervalEndIsPlacedWithoutTheExactPath) {
+  const V<double> v0{0, 0, 0}, v1{1, 0, 0}, v2{0, 1, 0x1p-68};
+  const double inf = std::numeric_limits<double>::infinity();
+  rtri::hit<double> h;
+  const rtri::ray<double> above_min{{0.25, 0.25, -1.375}, {0, 0, 1}, 1.375, inf};
+  EXPECT_EQ(exact_path_calls<exact>(above_min, v0, v1, v2, h), 0);
+  ASSERT_TRUE(h.hit);
+  EXPECT_EQ(h.t, 1.375) << show(h);
+  EXPECT_EQ(h.u, 0.25) << show(h);
+  EXPECT_EQ(h.v, 0.25) << show(h);
+  const rtri::ray<double> above_max{{0.25, 0.25, -1.375}, {0, 0, 1}, 0, 1.375};
+  EXPECT_EQ(exact_path_calls<exact>(above_max, v0, v1, v2, h), 0);
+  EXPECT_FALSE(h.hit) << show(h);
+}
+
+// Float outputs next to a midpoint between floats. The ray along +z from (2^19, 2^19, 0); the
+// triangles have det = ∓(2^44 ∓ 1) (products of floats near 2^22), and t is within 2^-68 of
+// m = 1 + 2^-24, the midpoint between 1 and 1 + 2^-23: much closer than half a double's ulp, so
+// the double nearest t is m itself and float(m) ties to even (1), whichever side of m t is.
+TEST(ExactModeDoubleWordStage, AFloatQuotientJustAboveAMidpointGoesToTheExactPath) {
+  // t = 1 + 2^20/(2^44 − 1) = m + about 2^-68: rounds up, to 1 + 2^-23. The enclosure contains m,
+  // so the stage cannot certify it.
+  const V<float> a{0, 0, 1}, b{0x1p22f - 1, 0, 2}, c{0, 0x1p22f + 1, 0};
+  const rtri::ray<float> r{{0x1p19f, 0x1p19f, 0}, {0, 0, 1}};
+  rtri::hit<float> h;
+  EXPECT_EQ(exact_path_calls<exact>(r, a, b, c, h), 1);
+  ASSERT_TRUE(h.hit);
+  EXPECT_EQ(h.t, 1 + 0x1p-23f) << show(h);
+  const rtri::hit<float> s = rtri::detail::exact_slow<exact>(r, a, b, c);
+  EXPECT_EQ(h.u, s.u) << show(h);
+  EXPECT_EQ(h.v, s.v) << show(h);
+}
+TEST(ExactModeDoubleWordStage, AFloatQuotientJustBelowAMidpointIsRoundedByTheStage) {
+  // t = 1 + 2^20/(2^44 + 1) = m − about 2^-68: rounds down, to 1; the enclosure (about 2^-92
+  // wide) lies below m, so the stage certifies it.
+  const V<float> a{0, 0, 1}, b{0x1p22f, -1, 0}, c{1, 0x1p22f, 2};
+  const rtri::ray<float> r{{0x1p19f, 0x1p19f, 0}, {0, 0, 1}};
+  rtri::hit<float> h;
+  EXPECT_EQ(exact_path_calls<exact>(r, a, b, c, h), 0);
+  ASSERT_TRUE(h.hit);
+  EXPECT_EQ(h.t, 1.0f) << show(h);
+  const rtri::hit<float> s = rtri::detail::exact_slow<exact>(r, a, b, c);
+  EXPECT_TRUE(s.hit);
+  EXPECT_EQ(s.t, 1.0f) << show(s);
   EXPECT_EQ(h.u, s.u) << show(h);
   EXPECT_EQ(h.v, s.v) << show(h);
 }
