@@ -653,9 +653,15 @@ inline int trailing_zeros(std::uint64_t m) noexcept {
 #endif
 }
 
-/// r = x exactly (finite x), read from x's bits: x = ±m·2^e with m odd (or x = 0).
-template <int N, class T>
-inline void dy_set(dyadic<N>& r, T x) noexcept {
+/// The fields of finite x: |x| = m·2^e with m odd (m = 0, e = 0 for ±0), and its sign bit,
+/// read from the encoding.
+struct fp_fields {
+  std::uint64_t m;
+  int e;
+  bool neg;
+};
+template <class T>
+inline fp_fields fp_decode(T x) noexcept {
   using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
   constexpr int p = std::numeric_limits<T>::digits;         // 24 or 53, with the hidden bit
   constexpr int bias = std::numeric_limits<T>::max_exponent - 1;  // 127 or 1023
@@ -668,18 +674,22 @@ inline void dy_set(dyadic<N>& r, T x) noexcept {
   std::uint64_t m = std::uint64_t(b & ((U(1) << (p - 1)) - 1));
   // Normal: the hidden bit and exponent biased − bias; subnormal: exponent 1 − bias.
   if (biased != 0) m |= std::uint64_t(1) << (p - 1);
-  int e = (biased != 0 ? biased : 1) - bias - (p - 1);
-  if (m == 0) {
-    big_set_u64(r.m, 0);
+  const bool neg = (b >> (width - 1)) != 0;
+  if (m == 0) return {0, 0, neg};
+  const int tz = trailing_zeros(m);
+  return {m >> tz, (biased != 0 ? biased : 1) - bias - (p - 1) + tz, neg};
+}
+/// r = x exactly (finite x), read from x's bits: x = ±m·2^e with m odd (or x = 0).
+template <int N, class T>
+inline void dy_set(dyadic<N>& r, T x) noexcept {
+  const fp_fields f = fp_decode(x);
+  big_set_u64(r.m, f.m);
+  if (f.m == 0) {
     r.e = 0;
     return;
   }
-  const int tz = trailing_zeros(m);
-  m >>= tz;
-  e += tz;
-  big_set_u64(r.m, m);
-  r.m.s = (b >> (width - 1)) != 0 ? -1 : 1;
-  r.e = e;
+  r.m.s = f.neg ? -1 : 1;
+  r.e = f.e;
 }
 /// r = a + sb·b for a, b ≠ 0 in 64-bit integers, when both significands have at most two limbs
 /// and the aligned magnitudes stay below 2^62 (so their sum is below 2^63). Returns false, r
@@ -1281,14 +1291,18 @@ RTRI_INLINE dw_quot dw_quotient(dw n, double Bn, dw d, double Bd) noexcept {
   const bool ok = (Bd <= 0x1p-10 * ad) & (aq >= 0x1p-900) & (aq <= 0x1p900);
   return {q0, q1 - E, q1 + E, ok};
 }
-RTRI_INLINE bool dw_round_quotient(dw n, double Bn, dw d, double Bd, double& out) noexcept {
-  const dw_quot q = dw_quotient(n, Bn, d, Bd);
+/// q's exact quotient correctly rounded to double, into out: true when q is ok and both ends of
+/// the enclosure round to the same double, bit for bit (Theorem R2, (A3)).
+RTRI_INLINE bool dw_round(const dw_quot& q, double& out) noexcept {
   const double lo = q.q0 + q.ylo, hi = q.q0 + q.yhi;
   std::uint64_t blo, bhi;
   std::memcpy(&blo, &lo, sizeof lo);
   std::memcpy(&bhi, &hi, sizeof hi);
   out = lo;
   return q.ok & (blo == bhi);
+}
+RTRI_INLINE bool dw_round_quotient(dw n, double Bn, dw d, double Bd, double& out) noexcept {
+  return dw_round(dw_quotient(n, Bn, d, Bd), out);
 }
 
 /// A positive normal float, given by its bits, as a double, by integer operations only: no
@@ -1300,11 +1314,11 @@ inline double float_bits_to_double(std::uint32_t fb) noexcept {
   std::memcpy(&x, &bits, sizeof x);
   return x;
 }
-/// The exact x/det of a dw_quotient q correctly rounded to float, into out (§ 6.3d, Lemma F):
+/// q's exact quotient correctly rounded to float, into out (§ 6.3d, Lemma F):
 /// true when the enclosure [q0 + ylo, q0 + yhi] lies strictly between the two midpoints around
 /// f = float(q0), so that every value in it rounds to f. False, out unspecified, when q is not
 /// ok, |q0| is outside [2^-120, 2^126], or the enclosure reaches a midpoint.
-inline bool dw_round_quotient_float(const dw_quot& q, float& out) noexcept {
+inline bool dw_round(const dw_quot& q, float& out) noexcept {
   const bool neg = q.q0 < 0;  // work on |x/det|: the enclosure of −x/det is [−q0 − yhi, −q0 − ylo]
   const double a = neg ? -q.q0 : q.q0, ylo = neg ? -q.yhi : q.ylo, yhi = neg ? -q.ylo : q.yhi;
   if (!(q.ok & (a >= 0x1p-120) & (a <= 0x1p126))) return false;
@@ -1322,18 +1336,12 @@ inline bool dw_round_quotient_float(const dw_quot& q, float& out) noexcept {
   return (a >= mlo) & (a <= mhi) & (a - mlo > -ylo) & (mhi - a > yhi);
 }
 
-/// The exponent e with x an odd multiple of 2^e, for finite x ≠ 0, read from x's bits (as dy_set).
-template <class T>
-inline int low_bit_exponent(T x) noexcept {
-  using U = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
-  constexpr int p = std::numeric_limits<T>::digits;  // 24 or 53, with the hidden bit
-  constexpr int bias = std::numeric_limits<T>::max_exponent - 1;
-  U b;
-  std::memcpy(&b, &x, sizeof b);
-  const U frac = b & ((U(1) << (p - 1)) - 1);
-  const int be = static_cast<int>((b >> (p - 1)) & ((U(1) << (sizeof(T) * 8 - p)) - 1));
-  const std::uint64_t m = be == 0 ? frac : (frac | (U(1) << (p - 1)));
-  return (be == 0 ? 1 : be) - bias - (p - 1) + trailing_zeros(m);
+/// 2^k as a double, for −1022 ≤ k ≤ 1023 (from the encoding: no libm, no errno).
+inline double pow2(int k) noexcept {
+  const std::uint64_t bits = static_cast<std::uint64_t>(1023 + k) << 52;
+  double x;
+  std::memcpy(&x, &bits, sizeof x);
+  return x;
 }
 
 /// The double-word decision stage (proofs/06-exact.md § 6.3d), for input the filter left
@@ -1356,14 +1364,11 @@ RTRI_COLD bool dw_stage(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1, c
   auto wide = [](const vec3<T>& p) { return vec3<W>{W(p.x), W(p.y), W(p.z)}; };
   const vec3<W> S = wide(r.origin), D = wide(r.dir), A = wide(v0), B1 = wide(v1), C1 = wide(v2);
   // Each difference exactly, as hi + lo (Lemma TS; nothing overflows once |hi| ≤ 2^150).
-  struct pair3 {
-    vec3<W> h, l;
-  };
-  auto diff = [](const vec3<W>& x, const vec3<W>& y) -> pair3 {
+  auto diff = [](const vec3<W>& x, const vec3<W>& y) -> dw3 {
     const dw px = two_sum(x.x, -y.x), py = two_sum(x.y, -y.y), pz = two_sum(x.z, -y.z);
     return {{px.hi, py.hi, pz.hi}, {px.lo, py.lo, pz.lo}};
   };
-  const pair3 e0 = diff(B1, A), e1 = diff(C1, A), b = diff(S, A), bs = diff(B1, S), cs = diff(C1, S);
+  const dw3 e0 = diff(B1, A), e1 = diff(C1, A), b = diff(S, A), bs = diff(B1, S), cs = diff(C1, S);
   const W mD = maxabs(D), m0 = maxabs(e0.h), m1 = maxabs(e1.h), mb = maxabs(b.h);
   const W mB = maxabs(bs.h), mC = maxabs(cs.h);
   // v1 = v0, v2 = v0 or D = 0 (a hi part fl(x − y) is 0 only for x = y): det = 0, a miss.
@@ -1386,18 +1391,12 @@ RTRI_COLD bool dw_stage(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1, c
     int k = std::numeric_limits<int>::max();
     for (const vec3<T>* v : {&r.origin, &r.dir, &v0, &v1, &v2}) {
       for (const T x : {v->x, v->y, v->z}) {
-        if (x != T(0)) {
-          const int kx = low_bit_exponent(x);
-          k = kx < k ? kx : k;
-        }
+        const fp_fields f = fp_decode(x);
+        if (f.m != 0) k = f.e < k ? f.e : k;
       }
     }
     const int k3 = 3 * k;  // k is in [−1074, 971] here (D ≠ 0): no overflow
-    if (k3 < -1000) return W(0);
-    const std::uint64_t bits = static_cast<std::uint64_t>(1023 + (k3 < 1000 ? k3 : 1000)) << 52;
-    W z;
-    std::memcpy(&z, &bits, sizeof z);
-    return z;
+    return k3 < -1000 ? W(0) : pow2(k3 < 1000 ? k3 : 1000);
   };
   // +1 or −1: the certified sign (Lemma DS); 0: exactly zero (Lemma Z); 2: neither.
   auto classify = [&](dw x, W M) -> int {
@@ -1457,26 +1456,12 @@ RTRI_COLD bool dw_stage(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1, c
     return true;
   }
   if (!(side_of(qt.q0, qt.ylo, tmin) > 0 && side_of(qt.q0, qt.yhi, tmax) < 0)) return false;
-  const W tlo = qt.q0 + qt.ylo, thi = qt.q0 + qt.yhi;
   // A certain hit: its outputs, when their rounding to T is certified. A zero weight is +0.
   T t = 0, u = 0, v = 0;
-  bool ok;
-  if constexpr (std::is_same_v<T, float>) {
-    ok = dw_round_quotient_float(qt, t);
-    if constexpr (O::barycentrics) {
-      if (su != 0) ok = ok & dw_round_quotient_float(dw_quotient(nu, bounds::exact_dw * Mu, det, Bd), u);
-      if (sv != 0) ok = ok & dw_round_quotient_float(dw_quotient(nv, bounds::exact_dw * Mv, det, Bd), v);
-    }
-  } else {
-    std::uint64_t blo, bhi;
-    std::memcpy(&blo, &tlo, sizeof tlo);
-    std::memcpy(&bhi, &thi, sizeof thi);
-    t = tlo;
-    ok = blo == bhi;
-    if constexpr (O::barycentrics) {
-      if (su != 0) ok = ok & dw_round_quotient(nu, bounds::exact_dw * Mu, det, Bd, u);
-      if (sv != 0) ok = ok & dw_round_quotient(nv, bounds::exact_dw * Mv, det, Bd, v);
-    }
+  bool ok = dw_round(qt, t);
+  if constexpr (O::barycentrics) {
+    if (su != 0) ok = ok & dw_round(dw_quotient(nu, bounds::exact_dw * Mu, det, Bd), u);
+    if (sv != 0) ok = ok & dw_round(dw_quotient(nv, bounds::exact_dw * Mv, det, Bd), v);
   }
   if (!ok) return false;
   h = hit<T>{true, t, u, v};
@@ -1612,13 +1597,6 @@ RTRI_INLINE hit<double> exact_kernel_double(const ray<double>& r, const vec3<dou
   return exact_slow<O>(r, v0, v1, v2);
 }
 
-/// 2^k as a double, for −1022 ≤ k ≤ 1023 (from the encoding: no libm, no errno).
-inline double pow2(int k) noexcept {
-  const std::uint64_t bits = static_cast<std::uint64_t>(1023 + k) << 52;
-  double x;
-  std::memcpy(&x, &bits, sizeof x);
-  return x;
-}
 
 /// Exact mode, double input that the filter and the double-word stage did not decide: when the
 /// largest |coordinate| g is outside [2^-64, 2^65) (so that a max-norm may exceed 2^150 or a
