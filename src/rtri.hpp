@@ -172,13 +172,16 @@ RTRI_ALLOW_EXCESS_PRECISION to accept weaker, unproven behaviour."
 
 // RTRI_INLINE: the kernels and the solve are forced inline into the caller's loop (GCC's
 // heuristics otherwise keep exact mode's filter out of line and pass the solve's terms through
-// memory); RTRI_COLD keeps the exact fallback out of it.
+// memory); RTRI_COLD keeps the exact fallback out of it, RTRI_NOINLINE exact float's second
+// filter (without `cold`'s optimisation for size: far triangles call it often).
 #if defined(__GNUC__) || defined(__clang__)
 #define RTRI_INLINE inline __attribute__((always_inline))
 #define RTRI_COLD __attribute__((noinline, cold))
+#define RTRI_NOINLINE __attribute__((noinline))
 #else
 #define RTRI_INLINE inline
 #define RTRI_COLD
+#define RTRI_NOINLINE
 #endif
 
 namespace rtri {
@@ -263,6 +266,17 @@ inline constexpr double exact_filter = 0x1.8000000000010p-48;
 /// of the M of their parts (≤ 9 roundings): at least 6·γ(9)/(1 − u)^8 (the literal is
 /// 60u + 2^-96). proofs/06-exact.md § filter; proofs/gappa/exact_filter_sum.g.
 inline constexpr double exact_filter_sum = 0x1.e000000000010p-48;
+/// exact_sq, exact_sq_sum, exact_sq_t: the bounds of exact mode's filter for float input, from
+/// one sum of squares s = fl(‖ê0‖² + ‖ê1‖² + ‖b̂‖²) of the rounded differences and
+/// n_D = fl(√fl(D·D)):
+///   |fl(x) − x| ≤ fl(s·fl(n_D·exact_sq))      for det, u·det, v·det    (≥ γ(7)/(1 − u)^12),
+///   |fl(x) − x| ≤ fl(s·fl(n_D·exact_sq_sum))  for (det − u·det) − v·det  (≥ 2γ(9)/(1 − u)^12),
+///   |fl(x) − x| ≤ fl(s·fl(fl(√s)·exact_sq_t)) for t·det                (≥ γ(8)/(1 − u)^14),
+/// u = 2^-53: a triple product's monomials sum to at most ‖D‖₂·Σ (‖b‖₂·Σ for t·det), Σ the
+/// exact sum of squares. proofs/06-exact.md § 6.1.9; proofs/gappa/exact_sq.g, exact_sq_lemma.g.
+inline constexpr double exact_sq = 0x1.c000000000020p-51;
+inline constexpr double exact_sq_sum = 0x1.2000000000020p-49;
+inline constexpr double exact_sq_t = 0x1.0000000000020p-50;
 /// exact_output_slack and exact_output_rel: the float output test's error interval is
 /// E = (B_n + |q|·B_det)·(exact_output_slack/|det|) + exact_output_rel·|q| around
 /// q = fl(n·fl(1/det)); 1.01 (≥ 1.00098 needed) and 2^-51 (≥ about 3u needed).
@@ -442,7 +456,8 @@ RTRI_INLINE hit<T> fast_kernel(const ray<T>& r, const vec3<T>& v0, const vec3<T>
 //  The hit/miss decision is a conjunction of signs of exact polynomials in the inputs:
 //      det,  nu = u·det,  nv = v·det,  nw = det − nu − nv = (1 − u − v)·det,
 //      nt − tmin·det,  tmax·det − nt.
-//  The filter evaluates them in double with the error bounds exact_filter* (proofs/06-exact.md);
+//  The filter evaluates them in double with proven error bounds (proofs/06-exact.md): exact_sq*
+//  from one sum of squares for float input (§ 6.1.9), exact_filter* from max-norms for double;
 //  a sign it certifies is the exact sign. Only when a needed sign is not certified, or when the
 //  rounding of an output is not certified, does exact_slow() evaluate everything with exact
 //  dyadic arithmetic (big integers times powers of two), standard library only.
@@ -1084,36 +1099,86 @@ inline double maxabs(const vec3<T>& a) noexcept {
 template <class O, class T>
 hit<T> exact_undecided(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1, const vec3<T>& v2) noexcept;
 
+/// Float input widened to double (exact), and the edges e0 = v1 − v0, e1 = v2 − v0 rounded in
+/// double, as exact float's filters use them.
+struct widened {
+  vec3<double> a, e0, e1, D, S;
+};
+RTRI_INLINE widened widen(const ray<float>& r, const vec3<float>& v0, const vec3<float>& v1,
+                          const vec3<float>& v2) noexcept {
+  using W = double;
+  const vec3<W> a{W(v0.x), W(v0.y), W(v0.z)};
+  return {a,
+          {W(v1.x) - a.x, W(v1.y) - a.y, W(v1.z) - a.z},
+          {W(v2.x) - a.x, W(v2.y) - a.y, W(v2.z) - a.z},
+          {W(r.dir.x), W(r.dir.y), W(r.dir.z)},
+          {W(r.origin.x), W(r.origin.y), W(r.origin.z)}};
+}
+
+template <class O>
+RTRI_NOINLINE hit<float> exact_float_retry(const ray<float>& r, const vec3<float>& v0,
+                                           const vec3<float>& v1, const vec3<float>& v2) noexcept;
+
+/// What exact float's filter cannot decide goes on: from the first filter to exact_float_retry,
+/// from the second to the double-word stage and the exact path.
+template <class O, bool Precise>
+RTRI_INLINE hit<float> exact_float_next(const ray<float>& r, const vec3<float>& v0,
+                                        const vec3<float>& v1, const vec3<float>& v2) noexcept {
+  if constexpr (Precise) {
+    return exact_undecided<O>(r, v0, v1, v2);
+  } else {
+    return exact_float_retry<O>(r, v0, v1, v2);
+  }
+}
+
 /// Exact mode, float input. The filter evaluates the worked example's solve in double, where
 /// every rounding obeys the standard model (no underflow, no overflow: proofs/06-exact.md
 /// § 6.1.1), so |fl(x) − x| ≤ bound certifies sign(fl(x)) = sign(x) whenever |fl(x)| > bound.
 /// The interval test uses the certified enclosure of t itself (Theorem R, § 6.3): the same
 /// interval that certifies t's rounding decides t ≥ tmin and t ≤ tmax.
-template <class O>
-RTRI_INLINE hit<float> exact_kernel_float(const ray<float>& r, const vec3<float>& v0,
+///
+/// Two tiers, one body. The first (Precise = false, inline in the caller's loop) takes its
+/// bounds from one sum of squares (§ 6.1.9); the second (Precise = true, in exact_float_retry)
+/// from the max-norms of the four vectors (§§ 6.1.3–6.1.5), which are tighter when the vectors
+/// differ much in length. What the second cannot decide goes to the double-word stage.
+template <class O, bool Precise>
+RTRI_INLINE hit<float> exact_filter_float(const ray<float>& r, const vec3<float>& v0,
                                           const vec3<float>& v1, const vec3<float>& v2) noexcept {
   using W = double;
-  // Error bounds from the max-norms of the four vectors (proofs/06-exact.md § 6.1). Each norm is
-  // taken as soon as its vector is formed and the bounds before the solve, so that few values
-  // are live at once. x86-64-v3 has 16 vector registers; with the norms taken after the solve
-  // (all twelve coordinates still live) GCC 12 spilled more to the stack, and exact float took
-  // 153 instead of 141 instructions per test on typical input (docs/robustness.md § 1.2). The
-  // values are the same expressions either way (proofs/06-exact.md § 6.2, "Evaluation order").
-  const vec3<W> a{W(v0.x), W(v0.y), W(v0.z)};
-  const vec3<W> e0{W(v1.x) - a.x, W(v1.y) - a.y, W(v1.z) - a.z};
-  const W m0 = maxabs(e0);
-  const vec3<W> e1{W(v2.x) - a.x, W(v2.y) - a.y, W(v2.z) - a.z};
-  const W m1 = maxabs(e1);
-  const vec3<W> D{W(r.dir.x), W(r.dir.y), W(r.dir.z)};
-  const W mD = maxabs(D);
-  const vec3<W> S{W(r.origin.x), W(r.origin.y), W(r.origin.z)};
-  const W mb = maxabs(sub(S, a));  // b = S − a; solve() forms the same difference again
-  const W p1 = mD * m1, p2 = mb * m0;
-  const W Md = m0 * p1, Mu = mb * p1, Mv = mD * p2;
-  const W Bd = bounds::exact_filter * Md;
-  const W Bu = bounds::exact_filter * Mu;
-  const W Bv = bounds::exact_filter * Mv;
-  const W Bw = bounds::exact_filter_sum * ((Md + Mu) + Mv);
+  const widened w = widen(r, v0, v1, v2);
+  const vec3<W>&a = w.a, &e0 = w.e0, &e1 = w.e1, &D = w.D, &S = w.S;
+  const vec3<W> b = sub(S, a);  // solve() forms the same difference again
+  W Bd, Bu, Bv, Bw, m1p2 = 0, s = 0;
+  if constexpr (Precise) {
+    // The max-norm bounds (§§ 6.1.3–6.1.5): Md = m0·mD·m1, Mu = mb·mD·m1, Mv = mD·mb·m0, and
+    // Mt = m1·mb·m0 for t·det.
+    const W m0 = maxabs(e0), m1 = maxabs(e1), mD = maxabs(D), mb = maxabs(b);
+    const W p1 = mD * m1, p2 = mb * m0;
+    const W Md = m0 * p1, Mu = mb * p1, Mv = mD * p2;
+    Bd = bounds::exact_filter * Md;
+    Bu = bounds::exact_filter * Mu;
+    Bv = bounds::exact_filter * Mv;
+    Bw = bounds::exact_filter_sum * ((Md + Mu) + Mv);
+    m1p2 = m1 * p2;
+  } else {
+    // Error bounds from one sum of squares, s = ‖e0‖² + ‖e1‖² + ‖b‖², and the length of D
+    // (§ 6.1.9): every monomial sum of det, u·det, v·det is at most ‖D‖·s, of w·det at most
+    // 2‖D‖·s, of t·det at most s^(3/2). Squares and one square root instead of the twelve
+    // absolute values, eight maxima and eleven products of the max-norm bounds, and one bound
+    // for det, u·det and v·det, so fewer values live at once: 129 instead of 141 instructions
+    // per test on typical input. The price is a looser bound when the vectors differ much in
+    // length (a sliver, a triangle far from the ray's origin); what it leaves undecided there,
+    // mostly the rounding of a hit's outputs, the second tier decides. The sum is a balanced
+    // tree and each constant is folded into the factor of D, which is ready first, so that the
+    // chain to the first branch is short.
+    s = ((e0.x * e0.x + e0.y * e0.y) + (e0.z * e0.z + e1.x * e1.x)) +
+        (((e1.y * e1.y + e1.z * e1.z) + (b.x * b.x + b.y * b.y)) + b.z * b.z);
+    const W nD = std::sqrt(dot(D, D));
+    Bd = s * (nD * bounds::exact_sq);
+    Bu = Bd;
+    Bv = Bd;
+    Bw = s * (nD * bounds::exact_sq_sum);
+  }
 
   const terms<W> k = solve(S, D, a, e0, e1);
   const W nw = (k.det - k.nu) - k.nv;
@@ -1135,8 +1200,12 @@ RTRI_INLINE hit<float> exact_kernel_float(const ray<float>& r, const vec3<float>
   if constexpr (O::cull == cull::front) side = neg;
   const bool cd = adet > Bd;
   const bool edges_in = (su > Bu) & (sv > Bv) & (sw > Bw);
-  // x < −B as x + B < 0: a rounded sum has the sign of the exact one.
-  const bool edges_out = (su + Bu < W(0)) | (sv + Bv < W(0)) | (sw + Bw < W(0));
+  // An edge certified out: some xs < −B. Bw ≥ Bu, Bv in both tiers (§ 6.2), so min(su, sv, sw) <
+  // −Bw certifies one (the minima are exact), tested as a sum: a rounded sum has the sign of the
+  // exact one. One comparison where three would be; the three-way `|` measured slower.
+  const W lo_uv = su < sv ? su : sv;
+  const W lo = lo_uv < sw ? lo_uv : sw;
+  const bool edges_out = lo + Bw < W(0);
   const hit<float> miss{false, 0.0f, 0.0f, 0.0f};
   // Most misses are decided here, before the division and the output enclosures: a certified
   // det on the wrong side or a certified edge sign out (§ 6.2). Returning early skips the rest
@@ -1170,7 +1239,13 @@ RTRI_INLINE hit<float> exact_kernel_float(const ray<float>& r, const vec3<float>
     out = lo;
     return blo == bhi;
   };
-  const W Bt = bounds::exact_filter * (m1 * p2);  // Mt = m1·mb·m0, needed only from here on
+  // t·det's bound, needed only from here on: exact_filter·Mt, or s·(√s·exact_sq_t).
+  W Bt;
+  if constexpr (Precise) {
+    Bt = bounds::exact_filter * m1p2;
+  } else {
+    Bt = s * (std::sqrt(s) * bounds::exact_sq_t);
+  }
   const enclosure te = enclose(k.nt, Bt);
   // tmin ≤ t ≤ tmax is certain when the enclosure lies inside; certainly false when it lies
   // outside (±inf ends compare as they should; a NaN end makes both false).
@@ -1179,11 +1254,11 @@ RTRI_INLINE hit<float> exact_kernel_float(const ray<float>& r, const vec3<float>
 
   // The certain miss of § 6.2 is cd & (!side | edges_out | (det_well & t_out)); its first two
   // members returned above, so what is left is a certified t outside the interval (det_well
-  // implies cd). A hit is certain when every member is certified true. Neither: the double-word
-  // stage, then the exact path, decide (rare, so that branch is predictable).
+  // implies cd). A hit is certain when every member is certified true. Neither: the next tier
+  // decides (rare on typical input, so that branch is predictable).
   const bool certain_hit = det_well & side & edges_in & t_in;
   if (det_well & t_out) return miss;
-  if (!certain_hit) return exact_undecided<O>(r, v0, v1, v2);
+  if (!certain_hit) return exact_float_next<O, Precise>(r, v0, v1, v2);
 
   float t = 0, u = 0, v = 0;
   bool ok = rounded(te, t);
@@ -1191,10 +1266,39 @@ RTRI_INLINE hit<float> exact_kernel_float(const ray<float>& r, const vec3<float>
     ok = ok & rounded(enclose(k.nu, Bu), u);
     ok = ok & rounded(enclose(k.nv, Bv), v);
   }
-  if (!ok) return exact_undecided<O>(r, v0, v1, v2);  // a rounding not certified
+  if (!ok) return exact_float_next<O, Precise>(r, v0, v1, v2);  // a rounding not certified
   // An exact t beyond float's range rounds to ±inf: a miss (only with tmax = +inf or tmin = −inf).
   const bool h = std::fabs(t) <= std::numeric_limits<float>::max();
   return hit<float>{h, h ? t : 0.0f, h ? u : 0.0f, h ? v : 0.0f};
+}
+
+/// Exact float's second tier. The first filter's bounds exceed the max-norm bounds by about the
+/// ratio of the squared lengths of e0, e1 and b (proofs/06-exact.md § 6.1.9). When the largest
+/// is more than 2^8 times the smallest (a triangle far from the ray's origin, a sliver), the
+/// max-norm filter may decide what the first could not, and runs; otherwise (similar lengths,
+/// or a zero vector: a degenerate triangle, an origin on v0) it would rarely decide more, and
+/// the double-word stage follows at once. Out of line, but not `cold`: far triangles call it for
+/// most hits.
+template <class O>
+RTRI_NOINLINE hit<float> exact_float_retry(const ray<float>& r, const vec3<float>& v0,
+                                           const vec3<float>& v1, const vec3<float>& v2) noexcept {
+  using W = double;
+  const widened w = widen(r, v0, v1, v2);
+  const vec3<W> b = sub(w.S, w.a);
+  const W s0 = dot(w.e0, w.e0), s1 = dot(w.e1, w.e1), sb = dot(b, b);
+  const W hi = std::max(std::max(s0, s1), sb), lo = std::min(std::min(s0, s1), sb);
+  // A choice of tier only: any outcome of these comparisons (NaN included) leaves the decision
+  // to a sound filter or the stage.
+  if ((lo > 0) & (hi > 0x1p8 * lo)) return exact_filter_float<O, true>(r, v0, v1, v2);
+  return exact_undecided<O>(r, v0, v1, v2);
+}
+
+/// Exact mode, float input: the sum-of-squares filter, then (exact_float_retry) the max-norm
+/// filter, then the double-word stage and the exact path, each when the one before cannot decide.
+template <class O>
+RTRI_INLINE hit<float> exact_kernel_float(const ray<float>& r, const vec3<float>& v0,
+                                          const vec3<float>& v1, const vec3<float>& v2) noexcept {
+  return exact_filter_float<O, false>(r, v0, v1, v2);
 }
 
 // ---- Double-word outputs for double input (proofs/06-exact.md § 6.3b, § outputs-dw) ----------

@@ -519,6 +519,67 @@ TEST(ExactModeFloat, ATinyPositiveWeightRoundsToPlusZero) {
   EXPECT_EQ(h.u, 0.0f);
 }
 
+// The float filter's bounds (proofs/06-exact.md § 6.1.9) must cover the double evaluation's
+// rounding. A ray through an edge point of the triangle, at t = 1: the edge value is exactly 0
+// and t·det exactly det, but with coordinates of 20- to 23-bit significands the double
+// evaluation of the dot products rounds, so the computed values are off by a little. Bounds too
+// small certify the rounded signs: an edge "out" or t "beyond" tmax = 1 makes a miss, an edge
+// "in" makes a certified hit whose weight is a tiny non-zero number. Half of the rays start
+// next to the edge point (S − target about 2^-10), where t·det's error is large against
+// t·det's share of det's error, so that t's own bound is needed. Exactly: a hit at t = 1 with
+// that weight exactly 0 (u = 0, v = 0, or u + v = 1).
+TEST(ExactModeFloatFilter, ARayThroughAnEdgePointIsAHitWhateverTheRoundingOfTheFilter) {
+  std::mt19937 rng(20261214);
+  std::uniform_int_distribution<int> m20(0, (1 << 20) - 1), m23(0, (1 << 23) - 1), eighth(1, 7),
+      which(0, 2), near(-(1 << 13), 1 << 13);
+  // Coordinates in [1, 2), where floats are the multiples of 2^-23: vertices 1 + m·2^-20, the
+  // origin 1 + m·2^-23. The edge point and D = target − S below are then exact in float.
+  auto vc = [&] { return 1.0f + float(m20(rng)) * 0x1p-20f; };
+  auto sc = [&] { return 1.0f + float(m23(rng)) * 0x1p-23f; };
+  const int n = 4000;
+  int hits = 0, rounded_edge = 0, rounded_t = 0;
+  for (int i = 0; i < n; ++i) {
+    const V<float> v0{vc(), vc(), vc()}, v1{vc(), vc(), vc()}, v2{vc(), vc(), vc()};
+    // The target on edge v0v2 (u = 0), v0v1 (v = 0) or v1v2 (w = 0), at an eighth of the way:
+    // A + (k/8)(B − A) is exact (B − A by Sterbenz, then at most 23 bits on the 2^-23 grid).
+    const int e = which(rng);
+    const V<float>& A = e == 2 ? v1 : v0;
+    const V<float>& B = e == 1 ? v1 : v2;
+    const float k = float(eighth(rng)) / 8.0f;
+    const V<float> target{A.x + k * (B.x - A.x), A.y + k * (B.y - A.y), A.z + k * (B.z - A.z)};
+    V<float> S{sc(), sc(), sc()};
+    if (i % 2) {  // next to the target, on the 2^-23 grid (exact: both in [1, 2))
+      S = {target.x + float(near(rng)) * 0x1p-23f, target.y + float(near(rng)) * 0x1p-23f,
+           target.z + float(near(rng)) * 0x1p-23f};
+    }
+    const V<float> D{target.x - S.x, target.y - S.y, target.z - S.z};  // exact: Sterbenz
+    rtri::ray<float> r{S, D};
+    if (i % 4 < 2) r.tmax = 1.0f;  // t exactly at the interval's end; otherwise tmax = +inf
+    const auto h = both<exact>(r, v0, v1, v2);
+    hits += h.hit;
+    if (h.hit) {
+      EXPECT_EQ(h.t, 1.0f) << show_case(r, v0, v1, v2);
+      if (e == 0) {
+        EXPECT_EQ(h.u, 0.0f) << show_case(r, v0, v1, v2);
+      }
+      if (e == 1) {
+        EXPECT_EQ(h.v, 0.0f) << show_case(r, v0, v1, v2);
+      }
+    }
+    // The filter's own evaluation (in double) of the values that are exactly 0 and exactly det.
+    const V<double> a{v0.x, v0.y, v0.z}, b1{v1.x, v1.y, v1.z}, c2{v2.x, v2.y, v2.z};
+    const rtri::ray<double> rd{{S.x, S.y, S.z}, {D.x, D.y, D.z}};
+    const auto kd = rtri::terms_of(rd, a, b1, c2);
+    const double zero = e == 0 ? kd.nu : e == 1 ? kd.nv : (kd.det - kd.nu) - kd.nv;
+    rounded_edge += zero != 0.0;
+    rounded_t += kd.nt != kd.det;
+  }
+  EXPECT_EQ(hits, n);
+  // The test has teeth only if the double evaluation rounds on many of the cases.
+  EXPECT_GE(rounded_edge, n / 4) << "edge values exactly 0 computed as non-zero";
+  EXPECT_GE(rounded_t, n / 4) << "t·det exactly det computed otherwise";
+}
+
 // ---- edges::unique: each crossing counts once ----------------------------------------------
 
 template <class T>
