@@ -267,12 +267,12 @@ inline constexpr double exact_filter = 0x1.8000000000010p-48;
 /// 60u + 2^-96). proofs/06-exact.md § filter; proofs/gappa/exact_filter_sum.g.
 inline constexpr double exact_filter_sum = 0x1.e000000000010p-48;
 /// exact_sq, exact_sq_sum, exact_sq_t: the bounds of exact mode's filter for float input, from
-/// one sum of squares s = fl(‖ê0‖² + ‖ê1‖² + ‖b̂‖²) of the rounded differences and
-/// n_D = fl(√fl(D·D)):
-///   |fl(x) − x| ≤ fl(s·fl(n_D·exact_sq))      for det, u·det, v·det    (≥ γ(7)/(1 − u)^12),
-///   |fl(x) − x| ≤ fl(s·fl(n_D·exact_sq_sum))  for (det − u·det) − v·det  (≥ 2γ(9)/(1 − u)^12),
-///   |fl(x) − x| ≤ fl(s·fl(fl(√s)·exact_sq_t)) for t·det                (≥ γ(8)/(1 − u)^14),
-/// u = 2^-53: a triple product's monomials sum to at most ‖D‖₂·Σ (‖b‖₂·Σ for t·det), Σ the
+/// one sum of squares s = fl(‖ê0‖² + ‖ê1‖² + ‖b̂‖²) of the rounded differences and the exact
+/// max-norms m_D = ‖D‖∞, m_b = ‖b̂‖∞:
+///   |fl(x) − x| ≤ fl(s·fl(m_D·exact_sq))      for det, u·det, v·det    (≥ γ(7)/(1 − u)^9),
+///   |fl(x) − x| ≤ fl(s·fl(m_D·exact_sq_sum))  for (det − u·det) − v·det  (≥ 2γ(9)/(1 − u)^9),
+///   |fl(x) − x| ≤ fl(s·fl(m_b·exact_sq_t))    for t·det                (≥ γ(8)/(1 − u)^10),
+/// u = 2^-53: a triple product's monomials sum to at most ‖D‖∞·Σ (‖b‖∞·Σ for t·det), Σ the
 /// exact sum of squares. proofs/06-exact.md § 6.1.9; proofs/gappa/exact_sq.g, exact_sq_lemma.g.
 inline constexpr double exact_sq = 0x1.c000000000020p-51;
 inline constexpr double exact_sq_sum = 0x1.2000000000020p-49;
@@ -1161,23 +1161,25 @@ RTRI_INLINE hit<float> exact_filter_float(const ray<float>& r, const vec3<float>
     Bw = bounds::exact_filter_sum * ((Md + Mu) + Mv);
     m1p2 = m1 * p2;
   } else {
-    // Error bounds from one sum of squares, s = ‖e0‖² + ‖e1‖² + ‖b‖², and the length of D
-    // (§ 6.1.9): every monomial sum of det, u·det, v·det is at most ‖D‖·s, of w·det at most
-    // 2‖D‖·s, of t·det at most s^(3/2). Squares and one square root instead of the twelve
-    // absolute values, eight maxima and eleven products of the max-norm bounds, and one bound
-    // for det, u·det and v·det, so fewer values live at once: 129 instead of 141 instructions
-    // per test on typical input. The price is a looser bound when the vectors differ much in
-    // length (a sliver, a triangle far from the ray's origin); what it leaves undecided there,
-    // mostly the rounding of a hit's outputs, the second tier decides. The sum is a balanced
-    // tree and each constant is folded into the factor of D, which is ready first, so that the
-    // chain to the first branch is short.
+    // Error bounds from one sum of squares, s = ‖e0‖² + ‖e1‖² + ‖b‖², and the max-norm of D
+    // (§ 6.1.9, Lemma Q): every monomial sum of det, u·det, v·det is at most ‖D‖∞·s, of w·det at
+    // most twice that, of t·det at most ‖b‖∞·s. Squares instead of the twelve absolute values,
+    // eight maxima and eleven products of the max-norm bounds, and one bound for det, u·det and
+    // v·det, so fewer values live at once. No square root: the earlier ‖D‖₂ and √s (Lemma Q
+    // gives both max-norm forms, which are also tighter) cost two roots per test, and the root
+    // unit, which accepts one every several cycles, limited exact float's throughput (docs/
+    // robustness.md § 1.2). The price is a looser bound when the vectors differ much in length
+    // (a sliver, a triangle far from the ray's origin); what it leaves undecided there, mostly
+    // the rounding of a hit's outputs, the second tier decides. The sum is a balanced tree and
+    // each constant is folded into the factor of D, which is ready first, so that the chain to
+    // the first branch is short.
     s = ((e0.x * e0.x + e0.y * e0.y) + (e0.z * e0.z + e1.x * e1.x)) +
         (((e1.y * e1.y + e1.z * e1.z) + (b.x * b.x + b.y * b.y)) + b.z * b.z);
-    const W nD = std::sqrt(dot(D, D));
-    Bd = s * (nD * bounds::exact_sq);
+    const W mD = maxabs(D);
+    Bd = s * (mD * bounds::exact_sq);
     Bu = Bd;
     Bv = Bd;
-    Bw = s * (nD * bounds::exact_sq_sum);
+    Bw = s * (mD * bounds::exact_sq_sum);
   }
 
   const terms<W> k = solve(S, D, a, e0, e1);
@@ -1200,18 +1202,22 @@ RTRI_INLINE hit<float> exact_filter_float(const ray<float>& r, const vec3<float>
   if constexpr (O::cull == cull::front) side = neg;
   const bool cd = adet > Bd;
   const bool edges_in = (su > Bu) & (sv > Bv) & (sw > Bw);
-  // An edge certified out: some xs < −B. Bw ≥ Bu, Bv in both tiers (§ 6.2), so min(su, sv, sw) <
-  // −Bw certifies one (the minima are exact), tested as a sum: a rounded sum has the sign of the
-  // exact one. One comparison where three would be; the three-way `|` measured slower.
-  const W lo_uv = su < sv ? su : sv;
-  const W lo = lo_uv < sw ? lo_uv : sw;
-  const bool edges_out = lo + Bw < W(0);
+  // Mixed signs certified: one of u·det, v·det, w·det certainly negative and one certainly
+  // positive. Then whatever det's sign, some edge value has the opposite sign (and det = 0 is
+  // a miss too): a miss without det's sign (§ 6.2, Lemma M), so off the chain through sgn.
+  // Bw ≥ Bu, Bv in both tiers (§ 6.2), so min(nu, nv, nw) + Bw < 0 certifies a negative one and
+  // Bw − max(nu, nv, nw) < 0 a positive one (the minima and maxima are exact, and a rounded
+  // sum has the sign of the exact one); both hold when the larger of the two sums is negative.
+  const W mn_uv = k.nu < k.nv ? k.nu : k.nv, mx_uv = k.nu > k.nv ? k.nu : k.nv;
+  const W mn = mn_uv < nw ? mn_uv : nw, mx = mx_uv > nw ? mx_uv : nw;
+  const W out_lo = mn + Bw, out_hi = Bw - mx;
+  const bool edges_out = (out_lo > out_hi ? out_lo : out_hi) < W(0);
   const hit<float> miss{false, 0.0f, 0.0f, 0.0f};
-  // Most misses are decided here, before the division and the output enclosures: a certified
-  // det on the wrong side or a certified edge sign out (§ 6.2). Returning early skips the rest
-  // of the work for them; it is a data-dependent branch, but measured on the typical family it
-  // costs less than the work it skips (docs/robustness.md § 1.2).
-  if (cd & ((!side) | edges_out)) return miss;
+  // Most misses are decided here, before the division and the output enclosures: certified
+  // mixed edge signs, or a certified det on the wrong side (§ 6.2). Returning early skips the
+  // rest of the work for them; it is a data-dependent branch, but measured on the typical
+  // family it costs less than the work it skips (docs/robustness.md § 1.2).
+  if (edges_out | (cd & !side)) return miss;
 
   // Quotients q = n/det with the enclosure [fl(q − E), fl(q + E)] of the exact value, valid
   // when det's relative error is at most 2^-10 (det_well; proofs/06-exact.md § 6.3, Theorem R;
@@ -1239,12 +1245,12 @@ RTRI_INLINE hit<float> exact_filter_float(const ray<float>& r, const vec3<float>
     out = lo;
     return blo == bhi;
   };
-  // t·det's bound, needed only from here on: exact_filter·Mt, or s·(√s·exact_sq_t).
+  // t·det's bound, needed only from here on: exact_filter·Mt, or s·(‖b‖∞·exact_sq_t).
   W Bt;
   if constexpr (Precise) {
     Bt = bounds::exact_filter * m1p2;
   } else {
-    Bt = s * (std::sqrt(s) * bounds::exact_sq_t);
+    Bt = s * (maxabs(b) * bounds::exact_sq_t);
   }
   const enclosure te = enclose(k.nt, Bt);
   // tmin ≤ t ≤ tmax is certain when the enclosure lies inside; certainly false when it lies
@@ -1252,10 +1258,10 @@ RTRI_INLINE hit<float> exact_filter_float(const ray<float>& r, const vec3<float>
   const bool t_in = (te.lo >= tmin) & (te.hi <= tmax);
   const bool t_out = (te.hi < tmin) | (te.lo > tmax);
 
-  // The certain miss of § 6.2 is cd & (!side | edges_out | (det_well & t_out)); its first two
-  // members returned above, so what is left is a certified t outside the interval (det_well
-  // implies cd). A hit is certain when every member is certified true. Neither: the next tier
-  // decides (rare on typical input, so that branch is predictable).
+  // The certain miss of § 6.2 is edges_out | (cd & (!side | (det_well & t_out))); the first
+  // two returned above, so what is left is a certified t outside the interval (det_well implies
+  // cd). A hit is certain when every member is certified true. Neither: the next tier decides
+  // (rare on typical input, so that branch is predictable).
   const bool certain_hit = det_well & side & edges_in & t_in;
   if (det_well & t_out) return miss;
   if (!certain_hit) return exact_float_next<O, Precise>(r, v0, v1, v2);

@@ -580,6 +580,36 @@ TEST(ExactModeFloatFilter, ARayThroughAnEdgePointIsAHitWhateverTheRoundingOfTheF
   EXPECT_GE(rounded_t, n / 4) << "t·det exactly det computed otherwise";
 }
 
+// The mixed-sign test (proofs/06-exact.md § 6.2, Lemma M) takes a miss when one edge value is
+// certified negative and one positive, and w·det's certificate needs w·det's own bound Bw. A
+// triangle 10^5 from the ray's origin (the world origin), the ray through its vertex v2 at t = 2:
+// exactly u = 0, w = 0, v = 1, but the double evaluation of w·det rounds to a non-zero value.
+// Its error exceeds det's bound Bd of the second tier (the max-norm filter, which decides far
+// triangles: there Bd is far below Bw, while Bu, from the long b, is not). Found by helper-20's
+// harness on a copy of the header with Bd in place of Bw in that test, which reported a miss;
+// this test fails on that copy too (and passes with Bu in place of Bw).
+TEST(ExactModeFloatFilter, AFarTriangleSeenThroughItsVertexIsAHitWhateverTheRoundingOfWDet) {
+  const V<float> v0{0x1.2852c4p+14f /* 18964.6914 */, -0x1.df9418p+16f /* -122772.094 */,
+                    0x1.43ab6ep+16f /* 82859.4297 */};
+  const V<float> v1{0x1.28530ap+14f /* 18964.7598 */, -0x1.df943ep+16f /* -122772.242 */,
+                    0x1.43ab4ap+16f /* 82859.2891 */};
+  const V<float> v2{0x1.2853e8p+14f /* 18964.9766 */, -0x1.df944ap+16f /* -122772.289 */,
+                    0x1.43ab5p+16f /* 82859.3125 */};
+  // D = v2 / 2 exactly: the ray from the origin meets v2 at t = 2.
+  rtri::ray<float> r{{0, 0, 0}, {0x1.2853e8p+13f, -0x1.df944ap+15f, 0x1.43ab5p+15f}};
+  r.tmin = 2.0f;  // t exactly at the interval's lower end
+  const auto h = both<exact>(r, v0, v1, v2);
+  ASSERT_TRUE(h.hit) << show_case(r, v0, v1, v2);
+  EXPECT_EQ(h.t, 2.0f) << show(h);
+  EXPECT_EQ(h.u, 0.0f) << show(h);
+  EXPECT_EQ(h.v, 1.0f) << show(h);
+  // The test has teeth only if the filter's evaluation of w·det (exactly 0) rounds.
+  const V<double> a{v0.x, v0.y, v0.z}, b1{v1.x, v1.y, v1.z}, c2{v2.x, v2.y, v2.z};
+  const rtri::ray<double> rd{{0, 0, 0}, {r.dir.x, r.dir.y, r.dir.z}};
+  const auto kd = rtri::terms_of(rd, a, b1, c2);
+  EXPECT_NE((kd.det - kd.nu) - kd.nv, 0.0) << "w·det computed exactly: the case tests nothing";
+}
+
 // ---- edges::unique: each crossing counts once ----------------------------------------------
 
 template <class T>
