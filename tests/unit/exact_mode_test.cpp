@@ -581,33 +581,77 @@ TEST(ExactModeFloatFilter, ARayThroughAnEdgePointIsAHitWhateverTheRoundingOfTheF
 }
 
 // The mixed-sign test (proofs/06-exact.md § 6.2, Lemma M) takes a miss when one edge value is
-// certified negative and one positive, and w·det's certificate needs w·det's own bound Bw. A
-// triangle 10^5 from the ray's origin (the world origin), the ray through its vertex v2 at t = 2:
-// exactly u = 0, w = 0, v = 1, but the double evaluation of w·det rounds to a non-zero value.
-// Its error exceeds det's bound Bd of the second tier (the max-norm filter, which decides far
-// triangles: there Bd is far below Bw, while Bu, from the long b, is not). Found by helper-20's
-// harness on a copy of the header with Bd in place of Bw in that test, which reported a miss;
-// this test fails on that copy too (and passes with Bu in place of Bw).
-TEST(ExactModeFloatFilter, AFarTriangleSeenThroughItsVertexIsAHitWhateverTheRoundingOfWDet) {
-  const V<float> v0{0x1.2852c4p+14f /* 18964.6914 */, -0x1.df9418p+16f /* -122772.094 */,
-                    0x1.43ab6ep+16f /* 82859.4297 */};
-  const V<float> v1{0x1.28530ap+14f /* 18964.7598 */, -0x1.df943ep+16f /* -122772.242 */,
-                    0x1.43ab4ap+16f /* 82859.2891 */};
-  const V<float> v2{0x1.2853e8p+14f /* 18964.9766 */, -0x1.df944ap+16f /* -122772.289 */,
-                    0x1.43ab5p+16f /* 82859.3125 */};
-  // D = v2 / 2 exactly: the ray from the origin meets v2 at t = 2.
-  rtri::ray<float> r{{0, 0, 0}, {0x1.2853e8p+13f, -0x1.df944ap+15f, 0x1.43ab5p+15f}};
-  r.tmin = 2.0f;  // t exactly at the interval's lower end
-  const auto h = both<exact>(r, v0, v1, v2);
-  ASSERT_TRUE(h.hit) << show_case(r, v0, v1, v2);
-  EXPECT_EQ(h.t, 2.0f) << show(h);
-  EXPECT_EQ(h.u, 0.0f) << show(h);
-  EXPECT_EQ(h.v, 1.0f) << show(h);
-  // The test has teeth only if the filter's evaluation of w·det (exactly 0) rounds.
-  const V<double> a{v0.x, v0.y, v0.z}, b1{v1.x, v1.y, v1.z}, c2{v2.x, v2.y, v2.z};
-  const rtri::ray<double> rd{{0, 0, 0}, {r.dir.x, r.dir.y, r.dir.z}};
-  const auto kd = rtri::terms_of(rd, a, b1, c2);
-  EXPECT_NE((kd.det - kd.nu) - kd.nv, 0.0) << "w·det computed exactly: the case tests nothing";
+// certified negative and one positive, and w·det's certificate needs w·det's own bound Bw. Far
+// triangles seen from the world origin through a vertex (t exactly at tmin in the first case):
+// two edge values are exactly 0 and the third equals det, but the double evaluation rounds the
+// zeros to non-zero values. Their errors exceed det's bound Bd of the second tier (the
+// max-norm filter, which decides far triangles: there Bd is far below Bw, while Bu, from the
+// long b, is not). Found by helper-20's harness on a copy of the header with Bd in place of Bw
+// in that test, which reported misses (the first case under -ffp-contract=fast, the others with
+// contraction off); this test fails on that copy in both (and passes with Bu in place of Bw).
+TEST(ExactModeFloatFilter, AFarTriangleSeenThroughItsVertexIsAHitWhateverTheRoundingOfTheEdgeValues) {
+  struct vertex_case {
+    rtri::ray<float> r;
+    V<float> v0, v1, v2;
+    float t, u, v;
+  };
+  const float inf = std::numeric_limits<float>::infinity();
+  const vertex_case cases[] = {
+      // Through v2 = 2·D at t = 2 = tmin (10^5 from the origin).
+      {{{0, 0, 0},
+        {0x1.2853e8p+13f /* 9482.48828 */, -0x1.df944ap+15f /* -61386.1445 */,
+         0x1.43ab5p+15f /* 41429.6562 */},
+        2.0f, inf},
+       {0x1.2852c4p+14f /* 18964.6914 */, -0x1.df9418p+16f /* -122772.094 */,
+        0x1.43ab6ep+16f /* 82859.4297 */},
+       {0x1.28530ap+14f /* 18964.7598 */, -0x1.df943ep+16f /* -122772.242 */,
+        0x1.43ab4ap+16f /* 82859.2891 */},
+       {0x1.2853e8p+14f /* 18964.9766 */, -0x1.df944ap+16f /* -122772.289 */,
+        0x1.43ab5p+16f /* 82859.3125 */},
+       2.0f, 0.0f, 1.0f},
+      // Through v2 = 2^-33·D (a triangle about 2^-74 from the origin and 2^-95 across).
+      {{{0, 0, 0},
+        {-0x1.e2ee38p-42f /* -4.28928486e-13 */, -0x1.5b47d6p-44f /* -7.71117857e-14 */,
+         -0x1.8fe92ap-48f /* -5.54987718e-15 */}},
+       {-0x1.e2ee32p-75f /* -4.99338382e-23 */, -0x1.5b47ep-77f /* -8.97699729e-24 */,
+        -0x1.8fe828p-81f /* -6.46084378e-25 */},
+       {-0x1.e2ee3cp-75f /* -4.9933854e-23 */, -0x1.5b47dap-77f /* -8.97699492e-24 */,
+        -0x1.8fea52p-81f /* -6.46098035e-25 */},
+       {-0x1.e2ee38p-75f /* -4.99338477e-23 */, -0x1.5b47d6p-77f /* -8.97699334e-24 */,
+        -0x1.8fe92ap-81f /* -6.46090739e-25 */},
+       0x1p-33f, 0.0f, 1.0f},
+      // Through v1 = D at t = 1.
+      {{{0, 0, 0},
+        {-0x1.2c36a2p+16f /* -76854.6328 */, -0x1.91d3d2p+13f /* -12858.4775 */,
+         -0x1.30b404p+11f /* -2437.62549 */},
+        0.0f, inf},
+       {-0x1.2c3672p+16f /* -76854.4453 */, -0x1.91d58ep+13f /* -12858.6943 */,
+        -0x1.30ae5cp+11f /* -2437.44873 */},
+       {-0x1.2c36a2p+16f /* -76854.6328 */, -0x1.91d3d2p+13f /* -12858.4775 */,
+        -0x1.30b404p+11f /* -2437.62549 */},
+       {-0x1.2c369ep+16f /* -76854.6172 */, -0x1.91d43ap+13f /* -12858.5283 */,
+        -0x1.30ae9ep+11f /* -2437.45679 */},
+       1.0f, 1.0f, 0.0f},
+  };
+  int rounded = 0;
+  for (const vertex_case& c : cases) {
+    const auto h = both<exact>(c.r, c.v0, c.v1, c.v2);
+    ASSERT_TRUE(h.hit) << show_case(c.r, c.v0, c.v1, c.v2);
+    EXPECT_EQ(h.t, c.t) << show(h);
+    EXPECT_EQ(h.u, c.u) << show(h);
+    EXPECT_EQ(h.v, c.v) << show(h);
+    // The filter's evaluation (in double) of the two edge values that are exactly 0.
+    const V<double> a{c.v0.x, c.v0.y, c.v0.z}, b1{c.v1.x, c.v1.y, c.v1.z}, c2{c.v2.x, c.v2.y, c.v2.z};
+    const rtri::ray<double> rd{{c.r.origin.x, c.r.origin.y, c.r.origin.z},
+                               {c.r.dir.x, c.r.dir.y, c.r.dir.z}};
+    const auto kd = rtri::terms_of(rd, a, b1, c2);
+    const double nw = (kd.det - kd.nu) - kd.nv;
+    rounded += (c.u == 0.0f ? kd.nu : kd.nv) != 0.0 || nw != 0.0;
+  }
+  // The test has teeth only if the double evaluation rounds: the second and third cases do in
+  // every build (measured: GCC -O0, -O2, -O3 with contraction fast and off, Clang -O0 and -O3),
+  // the first only where the compiler contracts to FMA.
+  EXPECT_GE(rounded, 2) << "edge values exactly 0 computed exactly: the cases test nothing";
 }
 
 // ---- edges::unique: each crossing counts once ----------------------------------------------
