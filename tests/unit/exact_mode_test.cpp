@@ -519,6 +519,15 @@ TEST(ExactModeFloat, ATinyPositiveWeightRoundsToPlusZero) {
   EXPECT_EQ(h.u, 0.0f);
 }
 
+// The terms of a float case as exact float's filter evaluates them: the coordinates widened to
+// double (exactly) and the worked example's solve in double.
+rtri::terms<double> terms_in_double(const rtri::ray<float>& r, const V<float>& v0,
+                                    const V<float>& v1, const V<float>& v2) {
+  auto w = [](const V<float>& p) { return V<double>{p.x, p.y, p.z}; };
+  const rtri::ray<double> rd{w(r.origin), w(r.dir)};
+  return rtri::terms_of(rd, w(v0), w(v1), w(v2));
+}
+
 // The float filter's bounds (proofs/06-exact.md § 6.1.9) must cover the double evaluation's
 // rounding. A ray through an edge point of the triangle, at t = 1: the edge value is exactly 0
 // and t·det exactly det, but with coordinates of 20- to 23-bit significands the double
@@ -567,9 +576,7 @@ TEST(ExactModeFloatFilter, ARayThroughAnEdgePointIsAHitWhateverTheRoundingOfTheF
       }
     }
     // The filter's own evaluation (in double) of the values that are exactly 0 and exactly det.
-    const V<double> a{v0.x, v0.y, v0.z}, b1{v1.x, v1.y, v1.z}, c2{v2.x, v2.y, v2.z};
-    const rtri::ray<double> rd{{S.x, S.y, S.z}, {D.x, D.y, D.z}};
-    const auto kd = rtri::terms_of(rd, a, b1, c2);
+    const auto kd = terms_in_double(r, v0, v1, v2);
     const double zero = e == 0 ? kd.nu : e == 1 ? kd.nv : (kd.det - kd.nu) - kd.nv;
     rounded_edge += zero != 0.0;
     rounded_t += kd.nt != kd.det;
@@ -641,10 +648,7 @@ TEST(ExactModeFloatFilter, AFarTriangleSeenThroughItsVertexIsAHitWhateverTheRoun
     EXPECT_EQ(h.u, c.u) << show(h);
     EXPECT_EQ(h.v, c.v) << show(h);
     // The filter's evaluation (in double) of the two edge values that are exactly 0.
-    const V<double> a{c.v0.x, c.v0.y, c.v0.z}, b1{c.v1.x, c.v1.y, c.v1.z}, c2{c.v2.x, c.v2.y, c.v2.z};
-    const rtri::ray<double> rd{{c.r.origin.x, c.r.origin.y, c.r.origin.z},
-                               {c.r.dir.x, c.r.dir.y, c.r.dir.z}};
-    const auto kd = rtri::terms_of(rd, a, b1, c2);
+    const auto kd = terms_in_double(c.r, c.v0, c.v1, c.v2);
     const double nw = (kd.det - kd.nu) - kd.nv;
     rounded += (c.u == 0.0f ? kd.nu : kd.nv) != 0.0 || nw != 0.0;
   }
