@@ -104,10 +104,11 @@
 //  * Exact mode: the decision is the exact one for every finite input (huge, tiny and subnormal
 //    included), under every cull option and interval; t, u, v are correctly rounded. What the
 //    double filter cannot certify goes to a double-word stage (about 2^-94 of the magnitudes;
-//    it decides rays near an edge, slivers, far triangles), and what that cannot certify (exact
-//    zeros, disparate magnitudes, roundings next to a tie) to the exact path, which uses about
-//    60 KiB of stack for double input and 6 KiB for float. Define RTRI_FALLBACK_COUNTER as an
-//    integer lvalue to count the exact path's calls.
+//    it decides rays near an edge, slivers, far triangles, and exact zeros and t on an interval
+//    end on a coarse lattice such as grid geometry), and what that cannot certify (zeros on a
+//    fine lattice, disparate magnitudes, roundings next to a tie) to the exact path, which uses
+//    about 60 KiB of stack for double input and 6 KiB for float. Define RTRI_FALLBACK_COUNTER as
+//    an integer lvalue to count the exact path's calls.
 //  * -ffast-math / -ffinite-math-only let the compiler delete the NaN and Inf checks: this
 //    header refuses to compile under them unless RTRI_ALLOW_FAST_MATH is defined, in which
 //    case the guarantees about NaN and Inf input are void.
@@ -295,6 +296,11 @@ inline constexpr double exact_dw = 0x1p-94;
 /// double of the renormalised det.
 /// proofs/06-exact.md § 6.3b (Theorem R2); proofs/gappa/exact_dw_div.g.
 inline constexpr double exact_dw_rel = 0x1p-96;
+/// exact_end_slack: the double-word stage proves t equal to an interval end e when
+/// U = fl(fl(A·D)·exact_end_slack) is below the lattice quantum of t·det − e·det, A and D the
+/// rounded bounds of |t − e| and |det|; 1 + 2^-50 covers their five roundings ((1 − u)^-5).
+/// proofs/06-exact.md § 6.3d (Lemma TE); proofs/gappa/exact_end_slack.g.
+inline constexpr double exact_end_slack = 0x1.0000000000004p+0;
 
 }  // namespace bounds
 
@@ -1495,20 +1501,23 @@ RTRI_COLD bool dw_stage(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1, c
   const bool norms_ok = (mD <= big) & (m0 <= big) & (m1 <= big) & (mb <= big) & (mB <= big) & (mC <= big);
   const bool products_ok = (Md >= small) & (Mu >= small) & (Mv >= small) & (Mt >= small) & (Mw >= small);
   if (!(norms_ok & products_ok)) return false;
-  // Lemma Z: every coordinate is a multiple of 2^k, so det, u·det, v·det, w·det are multiples of
-  // 2^3k; Zq = 2^min(3k, 1000), or 0 (no zero is proven) when 3k < −1000. Computed only when a
-  // value cannot be signed (most calls sign every value).
-  W Zq = -1;  // not yet computed
-  auto lattice = [&]() -> W {
-    int k = std::numeric_limits<int>::max();
-    for (const vec3<T>* v : {&r.origin, &r.dir, &v0, &v1, &v2}) {
-      for (const T x : {v->x, v->y, v->z}) {
-        const fp_fields f = fp_decode(x);
-        if (f.m != 0) k = f.e < k ? f.e : k;
+  // Lemma Z: every coordinate is a multiple of 2^k, so det, u·det, v·det, w·det and t·det are
+  // multiples of 2^3k. k3 = 3k, computed only when a value cannot be signed (most calls sign
+  // every value); lattice(x) = 2^min(3k + x, 1000), or 0 (nothing is proven) when 3k + x < −1000.
+  int k3 = std::numeric_limits<int>::min();  // not yet computed
+  auto lattice = [&](int extra) -> W {
+    if (k3 == std::numeric_limits<int>::min()) {
+      int k = std::numeric_limits<int>::max();
+      for (const vec3<T>* v : {&r.origin, &r.dir, &v0, &v1, &v2}) {
+        for (const T x : {v->x, v->y, v->z}) {
+          const fp_fields f = fp_decode(x);
+          if (f.m != 0) k = f.e < k ? f.e : k;
+        }
       }
+      k3 = 3 * k;  // k is in [−1074, 971] here (D ≠ 0): no overflow
     }
-    const int k3 = 3 * k;  // k is in [−1074, 971] here (D ≠ 0): no overflow
-    return k3 < -1000 ? W(0) : pow2(k3 < 1000 ? k3 : 1000);
+    const int z = k3 + extra;  // extra is in [−1074, 0]
+    return z < -1000 ? W(0) : pow2(z < 1000 ? z : 1000);
   };
   // +1 or −1: the certified sign (Lemma DS); 0: exactly zero (Lemma Z); 2: neither.
   auto classify = [&](dw x, W M) -> int {
@@ -1516,8 +1525,7 @@ RTRI_COLD bool dw_stage(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1, c
     const W B2 = (2 * bounds::exact_dw) * M;
     if (n.hi > B2) return 1;
     if (n.hi < -B2) return -1;
-    if (Zq < W(0)) Zq = lattice();
-    return std::fabs(n.hi) + 2 * B2 < Zq ? 0 : 2;
+    return std::fabs(n.hi) + 2 * B2 < lattice(0) ? 0 : 2;
   };
   const vec3<W> zero{W(0), W(0), W(0)};
   const dw3 P = dw_cross<false>(D, zero, e1.h, e1.l);  // D × e1
@@ -1547,30 +1555,79 @@ RTRI_COLD bool dw_stage(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1, c
   if constexpr (O::edges == edges::unique) {
     if ((su == 0) | (sv == 0) | (sw == 0)) return false;  // the tie-break: exact_slow
   }
-  // Every edge is ≥ 0 (closed) or > 0 (unique). t = n_t/det lies between the exact sums
-  // q0 + ylo and q0 + yhi (Theorem R2, steps 0–5), compared with tmin and tmax exactly.
+  // Every edge is ≥ 0 (closed) or > 0 (unique); t's position decides. A hit's t is from an
+  // interval end when t is proven equal to it, otherwise rounded from its enclosure below.
   const W Bd = bounds::exact_dw * Md;
   const dw nt = dw_dot<true>(e1.h, e1.l, Q);
-  const dw_quot qt = dw_quotient(nt, bounds::exact_dw * Mt, det, Bd);
-  if (!qt.ok) return false;
-  // sign((q0 + y) − e) for the exact sum q0 + y and a double e (±inf allowed), 0 when unknown:
-  // from the exact difference q0 − e when Sterbenz's lemma makes it a double (q0 and e of one
-  // sign, within a factor 2), otherwise from the rounded sum, which keeps its order against e
-  // (monotonicity). The first resolves t next to an end, where fl(q0 + y) = e.
-  auto side_of = [](W q0, W y, W e) -> int {
-    const W aq = std::fabs(q0), ae = std::fabs(e);
-    const bool sterbenz = ((q0 > W(0)) == (e > W(0))) & (ae * W(0.5) <= aq) & (aq <= ae * W(2));
-    const W d = sterbenz ? q0 - e : q0 + y, c = sterbenz ? -y : e;
-    return d > c ? 1 : (d < c ? -1 : 0);
-  };
-  if (side_of(qt.q0, qt.yhi, tmin) < 0 || side_of(qt.q0, qt.ylo, tmax) > 0) {
-    h = miss;  // t ≤ q0 + yhi < tmin, or t ≥ q0 + ylo > tmax
-    return true;
-  }
-  if (!(side_of(qt.q0, qt.ylo, tmin) > 0 && side_of(qt.q0, qt.yhi, tmax) < 0)) return false;
-  // A certain hit: its outputs, when their rounding to T is certified. A zero weight is +0.
   T t = 0, u = 0, v = 0;
-  bool ok = dw_round(qt, t);
+  bool ok = true;
+  // t = n_t/det lies between the exact sums q0 + ylo and q0 + yhi (Theorem R2, steps 0–5), when
+  // the quotient is ok; t = 0 (the origin in the triangle's plane) is not (its (A2) fails).
+  const dw_quot qt = dw_quotient(nt, bounds::exact_dw * Mt, det, Bd);
+  if (!qt.ok) {
+    // t = 0 exactly when t·det is a proven zero (Lemma Z): placed against the ends exactly and
+    // reported as +0. Otherwise (a t too small for (A2)) the exact path.
+    if (classify(nt, Mt) != 0) return false;
+    if (!((W(0) >= tmin) & (W(0) <= tmax))) {
+      h = miss;
+      return true;
+    }
+  } else {
+    // q0 − e exactly, when Sterbenz's lemma makes it a double (q0 and e of one sign, within a
+    // factor 2; the products by 0.5 and 2 are exact there) or e = 0.
+    struct difference {
+      W d;
+      bool exact;
+    };
+    auto exact_diff = [](W q0, W e) -> difference {
+      const W aq = std::fabs(q0), ae = std::fabs(e);
+      const bool sterbenz = ((q0 > W(0)) == (e > W(0))) & (ae * W(0.5) <= aq) & (aq <= ae * W(2));
+      return {q0 - e, sterbenz || e == W(0)};
+    };
+    // sign((q0 + y) − e) for the exact sum q0 + y and a double e (±inf allowed), 0 when unknown:
+    // from the exact difference q0 − e when there is one, otherwise from the rounded sum, which
+    // keeps its order against e (monotonicity). The first resolves t next to an end, where
+    // fl(q0 + y) = e.
+    auto side_of = [&](W y, W e) -> int {
+      const difference x = exact_diff(qt.q0, e);
+      const W d = x.exact ? x.d : qt.q0 + y, c = x.exact ? -y : e;
+      return d > c ? 1 : (d < c ? -1 : 0);
+    };
+    // t = e proven (Lemma TE): g = t·det − e·det is a multiple of 2^(3k + min(j, 0)), 2^j the
+    // lowest set bit of e (e·det is a multiple of 2^(j + 3k)), and |g| = |det|·|t − e| ≤
+    // (|q0 − e| + max|y|)·(|det_hi| + |det_lo| + Bd), which U bounds from above (exact_end_slack
+    // covers the five roundings, lattice()'s z ≥ −1000 the two possible underflows).
+    auto on_end = [&](W e) -> bool {
+      const difference x = exact_diff(qt.q0, e);
+      if (!x.exact || !(std::fabs(e) <= std::numeric_limits<W>::max())) return false;
+      const W A = std::fabs(x.d) + std::max(std::fabs(qt.ylo), std::fabs(qt.yhi));
+      const W U = (A * ((std::fabs(det.hi) + std::fabs(det.lo)) + Bd)) * bounds::exact_end_slack;
+      const fp_fields f = fp_decode(static_cast<T>(e));
+      const int j = ((f.m == 0) | (f.e > 0)) ? 0 : f.e;
+      return U < lattice(j);
+    };
+    // +1: t > e, −1: t < e, 0: t = e, 2: unknown.
+    auto place = [&](W e) -> int {
+      if (side_of(qt.ylo, e) > 0) return 1;   // t ≥ q0 + ylo > e
+      if (side_of(qt.yhi, e) < 0) return -1;  // t ≤ q0 + yhi < e
+      return on_end(e) ? 0 : 2;
+    };
+    const int pmin = place(tmin), pmax = place(tmax);
+    if ((pmin == -1) | (pmax == 1)) {
+      h = miss;  // t < tmin or t > tmax
+      return true;
+    }
+    if ((pmin == 2) | (pmax == 2)) return false;
+    // A certain hit: its outputs, when their rounding to T is certified. A zero weight is +0.
+    // An end equal to t is t itself, a T (an end 0 is reported +0, as every zero output).
+    if (pmin == 0) {
+      t = tmin == W(0) ? T(0) : static_cast<T>(tmin);
+    } else if (pmax == 0) {
+      t = tmax == W(0) ? T(0) : static_cast<T>(tmax);
+    } else {
+      ok = dw_round(qt, t);
+    }
+  }
   if constexpr (O::barycentrics) {
     if (su != 0) ok = ok & dw_round(dw_quotient(nu, bounds::exact_dw * Mu, det, Bd), u);
     if (sv != 0) ok = ok & dw_round(dw_quotient(nv, bounds::exact_dw * Mv, det, Bd), v);
@@ -1697,9 +1754,10 @@ RTRI_INLINE hit<double> exact_kernel_double(const ray<double>& r, const vec3<dou
     }
     if (ok) return hit<T>{true, t, u, v};
   }
-  // Undecided by the filter: the double-word decision stage (§ 6.3d), when the input is in its
-  // range (input at extreme scales is rescaled first, and meets the stage there).
-  if ((!certain_hit) & dw_in_range) {
+  // Undecided by the filter, or a certified hit whose outputs the double-word evaluation could
+  // not round (t = 0, a zero weight): the double-word decision stage (§ 6.3d), when the input is
+  // in its range (input at extreme scales is rescaled first, and meets the stage there).
+  if (dw_in_range) {
     hit<T> h{false, T(0), T(0), T(0)};
     if (dw_stage<O>(r, v0, v1, v2, h)) return h;
   }

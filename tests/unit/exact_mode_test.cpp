@@ -8,6 +8,7 @@ static long g_exact_path_calls = 0;
 
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <string>
@@ -473,6 +474,135 @@ TEST(ExactModeDoubleWordStage, ATNextToAnIntervalEndIsPlacedWithoutTheExactPath)
   const rtri::ray<double> above_max{{0.25, 0.25, -1.375}, {0, 0, 1}, 0, 1.375};
   EXPECT_EQ(exact_path_calls<exact>(above_max, v0, v1, v2, h), 0);
   EXPECT_FALSE(h.hit) << show(h);
+}
+
+// t exactly on an interval end (Lemma TE, proofs/06-exact.md § 6.3d): the plane z = 0 met from
+// z = −1.375 along +z, so t = 1.375, a float and a double. The closed interval counts both ends;
+// the stage proves t − e = 0 from the lattice (g = t·det − e·det, a multiple of 2^(3k + min(j, 0)),
+// is smaller than that in magnitude) and reports t = e, without the exact path.
+template <class T>
+bool same_bits(const rtri::hit<T>& x, const rtri::hit<T>& y) {
+  return x.hit == y.hit && std::memcmp(&x.t, &y.t, sizeof x.t) == 0 &&
+         std::memcmp(&x.u, &y.u, sizeof x.u) == 0 && std::memcmp(&x.v, &y.v, sizeof x.v) == 0;
+}
+// The stage decides without the exact path: a hit with t (bitwise, so +0 is not −0) and the
+// exact path's outputs, or a miss.
+template <class T>
+void expect_stage_hit(const rtri::ray<T>& r, const V<T>& a, const V<T>& b, const V<T>& c, T t) {
+  rtri::hit<T> h;
+  EXPECT_EQ(exact_path_calls<exact>(r, a, b, c, h), 0) << show_case(r, a, b, c);
+  ASSERT_TRUE(h.hit) << show_case(r, a, b, c);
+  EXPECT_TRUE(same_bits(h, rtri::hit<T>{true, t, h.u, h.v})) << show(h);
+  const rtri::hit<T> s = rtri::detail::exact_slow<exact>(r, a, b, c);
+  EXPECT_TRUE(same_bits(h, s)) << show(h) << " against exact_slow " << show(s);
+}
+template <class T>
+void expect_stage_miss(const rtri::ray<T>& r, const V<T>& a, const V<T>& b, const V<T>& c) {
+  rtri::hit<T> h;
+  EXPECT_EQ(exact_path_calls<exact>(r, a, b, c, h), 0) << show_case(r, a, b, c);
+  EXPECT_FALSE(h.hit) << show(h);
+}
+template <class T>
+void expect_t_on_an_end_is_placed_by_the_stage() {
+  const V<T> a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0};
+  const T inf = std::numeric_limits<T>::infinity(), t = T(1.375);
+  const rtri::ray<T> rays[] = {{{T(0.25), T(0.25), -t}, {0, 0, 1}, t, inf},
+                               {{T(0.25), T(0.25), -t}, {0, 0, 1}, 0, t},
+                               {{T(0.25), T(0.25), -t}, {0, 0, 1}, t, t},
+                               // a slanted ray, D = (0, 1, 1), to the same point
+                               {{T(0.25), T(-1.125), -t}, {0, 1, 1}, t, t}};
+  for (const rtri::ray<T>& r : rays) expect_stage_hit(r, a, b, c, t);
+  // Just past an end: a miss, also without the exact path.
+  expect_stage_miss(rtri::ray<T>{{T(0.25), T(0.25), -t}, {0, 0, 1}, 0, std::nextafter(t, T(0))}, a, b, c);
+}
+TEST(ExactModeDoubleWordStage, ATExactlyOnAnIntervalEndIsPlacedWithoutTheExactPathFloat) {
+  expect_t_on_an_end_is_placed_by_the_stage<float>();
+}
+TEST(ExactModeDoubleWordStage, ATExactlyOnAnIntervalEndIsPlacedWithoutTheExactPathDouble) {
+  expect_t_on_an_end_is_placed_by_the_stage<double>();
+}
+
+// t = 0 exactly: the origin on the triangle (t·det a proven zero, Lemma Z). In [0, inf] and
+// [−0, inf] a hit with t = +0 (as exact_slow reports it), past tmin = the smallest subnormal a
+// miss; no exact path.
+template <class T>
+void expect_origin_on_the_triangle_is_placed_by_the_stage() {
+  const V<T> a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0};
+  const T inf = std::numeric_limits<T>::infinity();
+  for (const T tmin : {T(0), T(-0.0), T(-1)}) {
+    expect_stage_hit(rtri::ray<T>{{T(0.25), T(0.5), 0}, {0, T(0.5), 1}, tmin, inf}, a, b, c, T(0));
+  }
+  const T past = std::numeric_limits<T>::denorm_min();
+  expect_stage_miss(rtri::ray<T>{{T(0.25), T(0.5), 0}, {0, T(0.5), 1}, past, inf}, a, b, c);
+}
+TEST(ExactModeDoubleWordStage, AnOriginOnTheTriangleIsPlacedWithoutTheExactPathFloat) {
+  expect_origin_on_the_triangle_is_placed_by_the_stage<float>();
+}
+TEST(ExactModeDoubleWordStage, AnOriginOnTheTriangleIsPlacedWithoutTheExactPathDouble) {
+  expect_origin_on_the_triangle_is_placed_by_the_stage<double>();
+}
+
+// t = 1.375 + 2^-100 (the plane z = 2^-98·y at y = 1/4): within the enclosure's width of 1.375,
+// but not equal to it. The lattice (k = −98) is far too fine to prove t − 1.375 = 0, so the
+// stage leaves the end to the exact path: above tmax = 1.375 a miss, above tmin = 1.375 a hit.
+TEST(ExactModeDoubleWordStage, ATWithinTheEnclosureOfAnEndButNotOnItGoesToTheExactPath) {
+  const V<double> a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0x1p-98};
+  const double inf = std::numeric_limits<double>::infinity();
+  rtri::hit<double> h;
+  const rtri::ray<double> above_max{{0.25, 0.25, -1.375}, {0, 0, 1}, 0, 1.375};
+  EXPECT_EQ(exact_path_calls<exact>(above_max, a, b, c, h), 1);
+  EXPECT_FALSE(h.hit) << show(h);
+  const rtri::ray<double> above_min{{0.25, 0.25, -1.375}, {0, 0, 1}, 1.375, inf};
+  EXPECT_EQ(exact_path_calls<exact>(above_min, a, b, c, h), 1);
+  ASSERT_TRUE(h.hit) << show(h);
+  EXPECT_EQ(h.t, 1.375) << show(h);  // 1.375 + 2^-100, correctly rounded
+}
+
+// Lemma TE at its limit (scenes from review fuzzing, a Bezout construction): t ≠ e, with
+// g = t·det − e·det exactly one lattice quantum 2^(3k + min(j, 0)) and the bound U about twice
+// that. The end e is tmax below t (a miss) or tmin below t (a hit with t rounded to e), and tmin
+// above t (a miss). A lattice exponent k one too high, or a quantum four times too coarse,
+// "proves" t = e and reports the wrong decision; the right one leaves these to the exact path.
+template <class T>
+struct end_scene {
+  V<T> origin, dir, a, b, c;
+  T e;
+  bool t_above_e;  // the exact t is just above e (else just below)
+};
+template <class T>
+void expect_one_quantum_from_an_end_is_not_equal(const end_scene<T>& k) {
+  const T inf = std::numeric_limits<T>::infinity();
+  // The end on the wrong side of t: a miss. On the right side: a hit, which rounds t to e.
+  const rtri::ray<T> wrong = k.t_above_e ? rtri::ray<T>{k.origin, k.dir, -inf, k.e}
+                                         : rtri::ray<T>{k.origin, k.dir, k.e, inf};
+  const rtri::ray<T> right = k.t_above_e ? rtri::ray<T>{k.origin, k.dir, k.e, inf}
+                                         : rtri::ray<T>{k.origin, k.dir, -inf, k.e};
+  const rtri::hit<T> miss = rtri::intersect<exact>(wrong, k.a, k.b, k.c);
+  EXPECT_FALSE(miss.hit) << show(miss) << "\n" << show_case(wrong, k.a, k.b, k.c);
+  EXPECT_TRUE(same_bits(miss, rtri::detail::exact_slow<exact>(wrong, k.a, k.b, k.c)));
+  const rtri::hit<T> hit = rtri::intersect<exact>(right, k.a, k.b, k.c);
+  ASSERT_TRUE(hit.hit) << show_case(right, k.a, k.b, k.c);
+  EXPECT_EQ(hit.t, k.e) << show(hit);
+  const rtri::hit<T> s = rtri::detail::exact_slow<exact>(right, k.a, k.b, k.c);
+  EXPECT_TRUE(same_bits(hit, s)) << show(hit) << " against exact_slow " << show(s);
+}
+TEST(ExactModeDoubleWordStage, ATOneLatticeQuantumFromAnEndIsNotProvenEqualFloat) {
+  // t = 7 + about 9.6e-23, k = 0, j = 0.
+  expect_one_quantum_from_an_end_is_not_equal<float>(
+      {{0x1.9c7e3p+20f, 0x1.480ff8p+21f, -0x1.cp+2f}, {0, 0, 1}, {0, 0, 0},
+       {0x1.3b624p+21f, 0x1.f5a8e8p+21f, 0}, {-0x1.93dccp+50f, 0x1.1140cp+50f, 1}, 0x1.cp+2f, true});
+}
+TEST(ExactModeDoubleWordStage, ATOneLatticeQuantumFromAnEndIsNotProvenEqualDouble) {
+  // t = −4 + about 5.9e-19, k = 0, j = 0.
+  expect_one_quantum_from_an_end_is_not_equal<double>(
+      {{0x1.54b329e8p+29, 0x1.2d0ceb5p+29, 0x1.6bad974cp+30}, {-1, -1, 2}, {0, 0, 0},
+       {0x1.9be14656p+31, 0x1.a1394c16p+31, 0x1.ede88p+17},
+       {-0x1.368bd18cp+31, -0x1.551e7e58p+31, 0x1.b60f41dep+31}, -0x1p+2, true});
+  // A fractional end (j = −20): t = e − about 2.7e-22.
+  expect_one_quantum_from_an_end_is_not_equal<double>(
+      {{-0x1.fd371cp+23, 0x1.ecb4eap+23, 0x1.601a96p+23}, {-1, -1, 2}, {0, 0, 0},
+       {0x1.99e461p+24, 0x1.02d855p+25, 0x1.7185p+17},
+       {-0x1.009356p+25, 0x1.902149p+24, 0x1.44a477p+24}, 0x1.c77b68p+1, false});
 }
 
 // Float outputs next to a midpoint between floats. The ray along +z from (2^19, 2^19, 0); the
