@@ -1489,8 +1489,10 @@ RTRI_COLD bool dw_stage(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1, c
   const dw3 e0 = diff(B1, A), e1 = diff(C1, A), b = diff(S, A), bs = diff(B1, S), cs = diff(C1, S);
   const W mD = maxabs(D), m0 = maxabs(e0.h), m1 = maxabs(e1.h), mb = maxabs(b.h);
   const W mB = maxabs(bs.h), mC = maxabs(cs.h);
-  // v1 = v0, v2 = v0 or D = 0 (a hi part fl(x − y) is 0 only for x = y): det = 0, a miss.
-  if ((m0 == W(0)) | (m1 == W(0)) | (mD == W(0))) {
+  // v1 = v0, v2 = v0 or D = 0 (a hi part fl(x − y) is 0 only for x = y), or v2 = v1 (then
+  // e1 = e0 and det = e0·(D × e0)): det = 0, a miss.
+  const bool v1_is_v2 = (B1.x == C1.x) & (B1.y == C1.y) & (B1.z == C1.z);
+  if ((m0 == W(0)) | (m1 == W(0)) | (mD == W(0)) | v1_is_v2) {
     h = miss;
     return true;
   }
@@ -1760,6 +1762,10 @@ RTRI_INLINE hit<double> exact_kernel_double(const ray<double>& r, const vec3<dou
   if (dw_in_range) {
     hit<T> h{false, T(0), T(0), T(0)};
     if (dw_stage<O>(r, v0, v1, v2, h)) return h;
+  } else if ((m0 == W(0)) | (m1 == W(0)) | (mD == W(0))) {
+    // v1 = v0, v2 = v0 or D = 0 (fl(x − y) is 0 only for x = y): det = 0, a miss under every
+    // option, which dw_in_range (a magnitude product 0) would leave to the exact path.
+    return hit<T>{false, T(0), T(0), T(0)};
   }
   // Input at extreme scales is first rescaled by a power of two (exact_rescaled, § 6.3c).
   if constexpr (!Rescaled) return exact_rescaled<O>(r, v0, v1, v2);

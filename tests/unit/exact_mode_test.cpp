@@ -605,6 +605,27 @@ TEST(ExactModeDoubleWordStage, ATOneLatticeQuantumFromAnEndIsNotProvenEqualDoubl
        {-0x1.009356p+25, 0x1.902149p+24, 0x1.44a477p+24}, 0x1.c77b68p+1, false});
 }
 
+// det = 0 from a repeated vertex or a zero direction: coincident vertices (v1 = v0, v2 = v0,
+// v2 = v1) and D = 0, with double coordinates whose lattice is far too fine for Lemma Z (0.1 and
+// 0.7 have 52-bit significands). A miss without the exact path: the stage's first check decides
+// it, and for double input with a zero edge or direction (where dw_in_range fails) the kernel.
+template <class T>
+void expect_repeated_vertex_or_zero_direction_is_a_stage_miss() {
+  const V<T> p{T(0.1), T(0.7), T(-0.3)}, q{T(1.1), T(-0.2), T(0.3)};
+  const rtri::ray<T> r{{T(0.25), T(0.25), T(-1.7)}, {T(0.1), T(0.05), T(1)}};
+  expect_stage_miss(r, p, p, q);  // v1 = v0
+  expect_stage_miss(r, p, q, p);  // v2 = v0
+  expect_stage_miss(r, q, p, p);  // v2 = v1
+  const V<T> c{T(0.1), T(1.7), T(0.3)};
+  expect_stage_miss(rtri::ray<T>{{T(0.25), T(0.25), T(-1.7)}, {T(0), T(-0.0), T(0)}}, p, q, c);
+}
+TEST(ExactModeDoubleWordStage, ARepeatedVertexOrAZeroDirectionIsAMissWithoutTheExactPathFloat) {
+  expect_repeated_vertex_or_zero_direction_is_a_stage_miss<float>();
+}
+TEST(ExactModeDoubleWordStage, ARepeatedVertexOrAZeroDirectionIsAMissWithoutTheExactPathDouble) {
+  expect_repeated_vertex_or_zero_direction_is_a_stage_miss<double>();
+}
+
 // Float outputs next to a midpoint between floats. The ray along +z from (2^19, 2^19, 0); the
 // triangles have det = ∓(2^44 ∓ 1) (products of floats near 2^22), and t is within 2^-68 of
 // m = 1 + 2^-24, the midpoint between 1 and 1 + 2^-23: much closer than half a double's ulp, so
