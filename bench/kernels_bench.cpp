@@ -4,7 +4,8 @@
 // generators of tests/property/generators.hpp, fixed seed). The table printed at the end gives
 // ns per test and the ratio to fast float with default options on the same family, all from this
 // run; and, for exact mode, how often the exact fallback ran.
-//   bench/kernels_bench [--cases N] [google-benchmark flags]
+//   bench/kernels_bench [--cases N] [--order varied|fixed] [google-benchmark flags]
+// N (default 4096) must be a power of two. --order: see g_fixed_order below (default varied).
 static long g_fallbacks = 0;
 #define RTRI_FALLBACK_COUNTER g_fallbacks
 #include <benchmark/benchmark.h>
@@ -54,13 +55,30 @@ struct row {
 };
 std::map<std::string, row> g_rows;  // key: family/precision/kernel
 
+// The order of the tests within a pass. A pass is one sweep over the N cases; every pass takes
+// them in the order i_j = (c + a·j) mod N (N a power of two, a odd: a permutation).
+//   varied (default): (a, c) change from pass to pass, through 64 pairs. The case set is the same
+//     and stays in the L2 cache, but the sequence of outcomes does not repeat for 64 passes, so the
+//     branch predictor cannot learn it: as on a renderer's stream of rays, where no sequence of
+//     thousands of tests comes back in the same order.
+//   fixed: a = 1, c = 0 on every pass, the same sequence each time. A predictor with a long
+//     history learns much of a sequence of 4096 outcomes (docs/robustness.md § 1.2 measures how
+//     much), which favours kernels with many data-dependent branches; kept to show that regime.
+bool g_fixed_order = false;
+
 template <class O, class T>
 void run_kernel(benchmark::State& state, const rtri_test::family<T>* f, const char* kernel) {
   const auto& cs = cases(*f);
+  const std::size_t n = cs.size(), mask = n - 1;
   long hits = 0;
   const long before = g_fallbacks;
+  std::size_t pass = 0;
   for (auto _ : state) {
-    for (const auto& c : cs) {
+    const std::size_t k = pass++ % 64;
+    const std::size_t a = g_fixed_order ? 1 : 2 * ((k * 2654435761u) % (n / 2)) + 1;
+    std::size_t i = g_fixed_order ? 0 : k * 977;
+    for (std::size_t j = 0; j < n; ++j, i += a) {
+      const auto& c = cs[i & mask];
       const rtri::hit<T> h = rtri::intersect<O>(c.r, c.v0, c.v1, c.v2);
       hits += h.hit;
       benchmark::DoNotOptimize(h);
@@ -144,6 +162,17 @@ int main(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) {
     if (std::strcmp(argv[i], "--cases") == 0 && i + 1 < argc) {
       g_cases = std::strtoul(argv[++i], nullptr, 10);
+      if (g_cases < 2 || (g_cases & (g_cases - 1)) != 0) {
+        std::fprintf(stderr, "kernels_bench: --cases must be a power of two, at least 2\n");
+        return 2;
+      }
+    } else if (std::strcmp(argv[i], "--order") == 0 && i + 1 < argc) {
+      const char* o = argv[++i];
+      if (std::strcmp(o, "fixed") != 0 && std::strcmp(o, "varied") != 0) {
+        std::fprintf(stderr, "kernels_bench: --order takes fixed or varied\n");
+        return 2;
+      }
+      g_fixed_order = std::strcmp(o, "fixed") == 0;
     } else {
       args.push_back(argv[i]);
     }

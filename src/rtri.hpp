@@ -139,7 +139,7 @@
 //  * t is decided conservatively: a hit is kept when the exact t of the sheared triangle may
 //    lie in [tmin, tmax] (error bound rtri::bounds::watertight_t), and t is reported clamped to
 //    [tmin, tmax], always finite. u, v as in fast mode (weights of v1, v2); det > 0 is
-//    front-facing as in fast mode, so culling agrees.
+//    front-facing as in fast mode, so culling agrees. A zero t, u or v is reported as +0.
 //  * Options: epsilon and absolute_epsilon are ignored (the det test is det ≠ 0 exactly; a
 //    threshold would reopen cracks at slivers); NaN or ±Inf input is a miss whatever
 //    reject_nonfinite says (it always reaches det or den); edges::unique is refused.
@@ -1589,9 +1589,8 @@ RTRI_COLD bool dw_stage(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1, c
     // sign((q0 + y) − e) for the exact sum q0 + y and a double e (±inf allowed), 0 when unknown:
     // from the exact difference q0 − e when there is one, otherwise from the rounded sum, which
     // keeps its order against e (monotonicity). The first resolves t next to an end, where
-    // fl(q0 + y) = e.
-    auto side_of = [&](W y, W e) -> int {
-      const difference x = exact_diff(qt.q0, e);
+    // fl(q0 + y) = e. x is exact_diff(q0, e), which place() computes once for both sides.
+    auto side_of = [&](W y, W e, difference x) -> int {
       const W d = x.exact ? x.d : qt.q0 + y, c = x.exact ? -y : e;
       return d > c ? 1 : (d < c ? -1 : 0);
     };
@@ -1599,8 +1598,7 @@ RTRI_COLD bool dw_stage(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1, c
     // lowest set bit of e (e·det is a multiple of 2^(j + 3k)), and |g| = |det|·|t − e| ≤
     // (|q0 − e| + max|y|)·(|det_hi| + |det_lo| + Bd), which U bounds from above (exact_end_slack
     // covers the five roundings, lattice()'s z ≥ −1000 the two possible underflows).
-    auto on_end = [&](W e) -> bool {
-      const difference x = exact_diff(qt.q0, e);
+    auto on_end = [&](W e, difference x) -> bool {
       if (!x.exact || !(std::fabs(e) <= std::numeric_limits<W>::max())) return false;
       const W A = std::fabs(x.d) + std::max(std::fabs(qt.ylo), std::fabs(qt.yhi));
       const W U = (A * ((std::fabs(det.hi) + std::fabs(det.lo)) + Bd)) * bounds::exact_end_slack;
@@ -1610,9 +1608,10 @@ RTRI_COLD bool dw_stage(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1, c
     };
     // +1: t > e, −1: t < e, 0: t = e, 2: unknown.
     auto place = [&](W e) -> int {
-      if (side_of(qt.ylo, e) > 0) return 1;   // t ≥ q0 + ylo > e
-      if (side_of(qt.yhi, e) < 0) return -1;  // t ≤ q0 + yhi < e
-      return on_end(e) ? 0 : 2;
+      const difference x = exact_diff(qt.q0, e);
+      if (side_of(qt.ylo, e, x) > 0) return 1;   // t ≥ q0 + ylo > e
+      if (side_of(qt.yhi, e, x) < 0) return -1;  // t ≤ q0 + yhi < e
+      return on_end(e, x) ? 0 : 2;
     };
     const int pmin = place(tmin), pmax = place(tmax);
     if ((pmin == -1) | (pmax == 1)) {
@@ -1622,10 +1621,9 @@ RTRI_COLD bool dw_stage(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1, c
     if ((pmin == 2) | (pmax == 2)) return false;
     // A certain hit: its outputs, when their rounding to T is certified. A zero weight is +0.
     // An end equal to t is t itself, a T (an end 0 is reported +0, as every zero output).
-    if (pmin == 0) {
-      t = tmin == W(0) ? T(0) : static_cast<T>(tmin);
-    } else if (pmax == 0) {
-      t = tmax == W(0) ? T(0) : static_cast<T>(tmax);
+    if ((pmin == 0) | (pmax == 0)) {
+      const W e = pmin == 0 ? tmin : tmax;
+      t = e == W(0) ? T(0) : static_cast<T>(e);
     } else {
       ok = dw_round(qt, t);
     }
@@ -1913,9 +1911,8 @@ RTRI_INLINE hit<T> watertight_kernel(const ray<T>& r, const vec3<T>& v0, const v
   const T adx = std::fabs(D.x), ady = std::fabs(D.y), adz = std::fabs(D.z);
   const bool zx = (adx > ady) & (adx > adz);   // kz = 0: (kx, ky) = (y, z)
   const bool zy = !(adx > ady) & (ady > adz);  // kz = 1: (z, x); otherwise kz = 2: (x, y)
-  // (p, q, z): the cyclic order (kx, ky, kz) before the swap, which is applied to the sheared
-  // coordinates (the same values: the shear acts on each of kx, ky alone), so that the
-  // divisions below need not wait for the sign of D[kz].
+  // (p, q, z): the cyclic order (kx, ky, kz) before the swap. The swap itself is applied to the
+  // edge functions, as their sign (below), so that nothing waits for the sign of D[kz].
   auto pick = [&](const vec3<T>& v, T& p, T& q, T& z) {
     p = zx ? v.y : (zy ? v.z : v.x);
     q = zx ? v.z : (zy ? v.x : v.y);
@@ -1926,7 +1923,6 @@ RTRI_INLINE hit<T> watertight_kernel(const ray<T>& r, const vec3<T>& v0, const v
   pick(a, ap, aq, az);
   pick(b, bp, bq, bz);
   pick(c, cp, cq, cz);
-  const bool swap = Dz < T(0);
   // Shear. D[kz] = 0 only for D = 0, a miss (den = 0 below); 1 replaces it, so nothing divides
   // by 0.
   const T dzs = Dz != T(0) ? Dz : T(1);
@@ -1936,20 +1932,28 @@ RTRI_INLINE hit<T> watertight_kernel(const ray<T>& r, const vec3<T>& v0, const v
   const T Ap = std::fma(-Sp, az, ap), Aq = std::fma(-Sq, az, aq);
   const T Bp = std::fma(-Sp, bz, bp), Bq = std::fma(-Sq, bz, bq);
   const T Cp = std::fma(-Sp, cz, cp), Cq = std::fma(-Sq, cz, cq);
-  const T Ax = swap ? Aq : Ap, Ay = swap ? Ap : Aq;
-  const T Bx = swap ? Bq : Bp, By = swap ? Bp : Bq;
-  const T Cx = swap ? Cq : Cp, Cy = swap ? Cp : Cq;
 
-  // Edge functions with exact signs: U (edge v1 v2) is the weight of v0, V of v1, Wt of v2.
-  const W U = wt_edge(Cx, Cy, Bx, By);   // Cx·By − Cy·Bx
-  const W V = wt_edge(Ax, Ay, Cx, Cy);   // Ax·Cy − Ay·Cx
-  const W Wt = wt_edge(Bx, By, Ax, Ay);  // Bx·Ay − By·Ax
+  // Edge functions with exact signs: U (edge v1 v2) is the weight of v0, V of v1, Wt of v2, in
+  // the swapped frame (x, y) = (q, p) when D[kz] < 0, else (p, q). Exchanging the two
+  // coordinates of every point negates each 2D cross product, so the swapped values are the
+  // unswapped ones times the sign sz of D[kz] (proofs/05-watertight.md § 5.1, step 4): for float
+  // input bitwise up to the sign of a zero (wt_edge rounds the exact value once, and rounding is
+  // odd), for double input with the same exact sign and error bound. A product by ±1 is exact;
+  // six selections on the sign would be one more data-dependent branch (GCC 12 compiles them so),
+  // mispredicted on half of all directions. (sz for D[kz] = ±0 or NaN is immaterial: a miss.)
+  const W sz = std::copysign(W(1), static_cast<W>(Dz));
+  const W U = sz * wt_edge(Cp, Cq, Bp, Bq);   // Cx·By − Cy·Bx
+  const W V = sz * wt_edge(Ap, Aq, Cp, Cq);   // Ax·Cy − Ay·Cx
+  const W Wt = sz * wt_edge(Bp, Bq, Ap, Aq);  // Bx·Ay − By·Ax
 
-  // Closed triangle: mixed signs are a miss (a 0 goes with either sign). NaN passes this test
-  // and fails the det test below, whose comparisons are all false on NaN.
-  const bool neg = (U < W(0)) | (V < W(0)) | (Wt < W(0));
-  const bool pos = (U > W(0)) | (V > W(0)) | (Wt > W(0));
-  if (neg & pos) return miss;
+  // Closed triangle: mixed signs are a miss (a 0 goes with either sign): min(U, V, Wt) < 0 and
+  // max(U, V, Wt) > 0, one comparison of max(min, −max) with 0, so one branch (GCC 12 made two
+  // of the two tests, each mispredicted on random input). The minima and maxima are selections,
+  // each one of its operands; a NaN among U, V, Wt may hide a mixed sign here, and then fails
+  // the det test below, whose comparisons are all false on NaN: a miss either way.
+  const W mn_uv = U < V ? U : V, mx_uv = U > V ? U : V;
+  const W mn = mn_uv < Wt ? mn_uv : Wt, nmx = -(mx_uv > Wt ? mx_uv : Wt);
+  if ((mn > nmx ? mn : nmx) < W(0)) return miss;
   // With equal signs the sum has the exact det's sign, and is 0 only when all three are.
   const W det = (U + V) + Wt;
   bool ok;
@@ -1997,11 +2001,13 @@ RTRI_INLINE hit<T> watertight_kernel(const ray<T>& r, const vec3<T>& v0, const v
   // NaN or infinite, which the tests above reject (proofs/05-watertight.md § 5.7), so
   // NaN/Inf input is a miss whether reject_nonfinite is true or false.
   if (!ok) return miss;
-  hit<T> h{true, tr, T(0), T(0)};
+  // A zero output is +0 (x + 0 turns −0 into +0 and leaves every other x as it is): the sign of
+  // a zero edge function follows the evaluation order, not the geometry.
+  hit<T> h{true, tr + T(0), T(0), T(0)};
   if constexpr (O::barycentrics) {
     const W rdet = q * static_cast<W>(Dz);  // 1 / det
-    h.u = static_cast<T>(V * rdet);
-    h.v = static_cast<T>(Wt * rdet);
+    h.u = static_cast<T>(V * rdet) + T(0);
+    h.v = static_cast<T>(Wt * rdet) + T(0);
   }
   return h;
 }

@@ -850,7 +850,10 @@ void write_report(std::ostream& o, const report_data& rd, const settings& st, co
     << "- **Time per test**: each contender's batch loop over the first " << std::min(st.cases, st.time_cases)
     << " cases of the family (so that the arrays stay in the cache; it stores its result per case); the "
        "median over round-robin repeats. The machine is shared (2 cores), so single ratios carry a few percent of "
-       "noise: the min–max columns show the spread.\n"
+       "noise: the min–max columns show the spread. Every pass takes the cases in the same order, so the branch "
+       "predictor learns much of the sequence of outcomes: these times are those of well-predicted branches, which "
+       "favours contenders with many data-dependent branches. `bench/kernels_bench --order varied` measures rtri's "
+       "modes with outcomes it cannot learn as well (docs/robustness.md § 1.2).\n"
     << "- **Instructions per test**: valgrind --tool=callgrind on the same binary (built with -march=x86-64-v3), "
        "counters zeroed and dumped around each contender's loop (client requests), on the first "
        << st.instr_cases << " cases of each sample. (Valgrind runs SSE arithmetic in round-to-nearest "

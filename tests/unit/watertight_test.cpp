@@ -300,6 +300,55 @@ TYPED_TEST(Watertight, VerticesAndEdgePointsAreHitsWithExactTUV) {
   }
 }
 
+// A zero edge function's sign depends on the evaluation order (which product is rounded, which
+// coordinate pair is exchanged for a negative dominant component), not on the geometry; the
+// kernel reports every zero output as +0.
+TYPED_TEST(Watertight, AZeroTUOrVIsReportedAsPlusZero) {
+  using T = TypeParam;
+  auto expect_plus_zeros = [](const rtri::ray<T>& r, const V<T>& a, const V<T>& b, const V<T>& c) {
+    const auto h = rtri::intersect<wt>(r, a, b, c);
+    ASSERT_TRUE(h.hit) << show_case(r, a, b, c);
+    for (T x : {h.t, h.u, h.v}) {
+      if (x == T(0)) {
+        EXPECT_FALSE(std::signbit(x)) << show(x) << " in " << show_case(r, a, b, c);
+      }
+    }
+  };
+  // Vertices and edge points, t = 1, and origins on the triangle, t = 0, seen along each of the
+  // six signed axes (the triangle's coordinates rotated with the ray's).
+  const T pts[][2] = {
+      {0, 0}, {1, 0}, {0, 1}, {T(0.5), 0}, {0, T(0.5)}, {T(0.5), T(0.5)}, {T(0.25), T(0.25)}};
+  for (int axis = 0; axis < 3; ++axis)
+    for (T s : {T(1), T(-1)})
+      for (const auto& p : pts)
+        for (T h : {T(1), T(0)}) {
+          auto rot = [&](T x, T y, T z) {
+            return axis == 0 ? V<T>{z, x, y} : (axis == 1 ? V<T>{y, z, x} : V<T>{x, y, z});
+          };
+          const rtri::ray<T> r{rot(p[0], p[1], s * h), rot(0, 0, -s)};
+          expect_plus_zeros(r, rot(0, 0, 0), rot(1, 0, 0), rot(0, 1, 0));
+        }
+  // Float cases of the boundary family, where the point is on an edge after the float
+  // translation (in double it is not: a miss), and where the previous kernel reported −0 (the
+  // first two: its swap of the sheared coordinates) or the unswapped evaluation times the sign
+  // of D[kz] gives −0 (the third).
+  if constexpr (!std::is_same_v<T, float>) return;
+  expect_plus_zeros(
+      {{T(0x1.1p-9), T(0x1p-12), T(-0x1.ap-10)}, {T(-0x1.cp-10), T(-0x1.6p-9), T(-0x1p-12)}},
+      {T(-0x1p-11), T(0x1.8p-10), T(-0x1.4p-9)}, {T(0x1.8p-9), T(-0x1.ep-9), T(-0x1p-10)},
+      {T(0x1.ap-9), T(0x1p-8), T(0x1p-11)});
+  expect_plus_zeros({{T(0x1.16fap+0), T(0x1.7628p-2), T(0x1.fd1p-3)},
+                     {T(-0x1.c0b4p-1), T(-0x1.3684p-1), T(-0x1.89p-7)}},
+                    {T(0x1.41p-2), T(-0x1.b7p-2), T(0x1.99p-2)},
+                    {T(0x1.bdp-2), T(0x1.c8p-2), T(0x1.3p-6)},
+                    {T(-0x1.64p-4), T(0x1.498p-2), T(-0x1.02p-2)});
+  expect_plus_zeros({{T(-0x1.db8p-5), T(0x1.59p-5), T(0x1.ca4p-4)},
+                     {T(0x1.948p-4), T(-0x1.57p-6), T(-0x1.c0cp-4)}},
+                    {T(0x1.9cp-7), T(0x1.fdp-5), T(0x1.a1p-4)},
+                    {T(0x1.1ap-4), T(-0x1.44p-6), T(-0x1.8ep-4)},
+                    {T(0x1.c4p-5), T(-0x1.398p-4), T(-0x1.d9p-4)});
+}
+
 TYPED_TEST(Watertight, APointOutsideAnEdgeByFarLessThanAnUlpIsAMiss) {
   using T = TypeParam;
   // The edge functions have exact signs, so the closed triangle is exact for these sheared
