@@ -139,7 +139,8 @@
 //  * t is decided conservatively: a hit is kept when the exact t of the sheared triangle may
 //    lie in [tmin, tmax] (error bound rtri::bounds::watertight_t), and t is reported clamped to
 //    [tmin, tmax], always finite. u, v as in fast mode (weights of v1, v2); det > 0 is
-//    front-facing as in fast mode, so culling agrees. A zero t, u or v is reported as +0.
+//    front-facing as in fast mode, so culling agrees. A zero t, u or v is reported as +0
+//    (not under -fno-signed-zeros, which lets the compiler drop the x + 0 that does it).
 //  * Options: epsilon and absolute_epsilon are ignored (the det test is det ≠ 0 exactly; a
 //    threshold would reopen cracks at slivers); NaN or ±Inf input is a miss whatever
 //    reject_nonfinite says (it always reaches det or den); edges::unique is refused.
@@ -1936,7 +1937,7 @@ RTRI_INLINE hit<T> watertight_kernel(const ray<T>& r, const vec3<T>& v0, const v
   // Edge functions with exact signs: U (edge v1 v2) is the weight of v0, V of v1, Wt of v2, in
   // the swapped frame (x, y) = (q, p) when D[kz] < 0, else (p, q). Exchanging the two
   // coordinates of every point negates each 2D cross product, so the swapped values are the
-  // unswapped ones times the sign sz of D[kz] (proofs/05-watertight.md § 5.1, step 4): for float
+  // unswapped ones times the sign sz of D[kz] (proofs/05-watertight.md § 5.0, step 4): for float
   // input bitwise up to the sign of a zero (wt_edge rounds the exact value once, and rounding is
   // odd), for double input with the same exact sign and error bound. A product by ±1 is exact;
   // six selections on the sign would be one more data-dependent branch (GCC 12 compiles them so),
