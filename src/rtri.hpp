@@ -1104,6 +1104,20 @@ inline double maxabs(const vec3<T>& a) noexcept {
   return m > z ? m : z;
 }
 
+/// Mixed signs certified, for B ≥ 0: true when fl(min(a, b, c) + B) < 0 and fl(B − max(a, b, c))
+/// < 0, that is (a rounded sum has the sign of the exact one) when one of a, b, c is below −B and
+/// one above B. One comparison of the larger of the two with 0, so one branch where the caller
+/// branches on it (GCC 12 makes one per comparison of a chain of them). The minima and maxima are
+/// selections, each one of its operands: true only for an operand below −B and one above B, so a
+/// NaN among a, b, c can hide mixed signs but never invent them. Exact float's early miss
+/// (proofs/06 § 6.2, Lemma M) and watertight's mixed-sign test (B = 0, proofs/05 § 5.0, step 5).
+RTRI_INLINE bool mixed_signs(double a, double b, double c, double B) noexcept {
+  const double mn_ab = a < b ? a : b, mx_ab = a > b ? a : b;
+  const double mn = mn_ab < c ? mn_ab : c, mx = mx_ab > c ? mx_ab : c;
+  const double lo = mn + B, hi = B - mx;
+  return (lo > hi ? lo : hi) < 0.0;
+}
+
 /// The double-word stage, then the exact path (defined below, after the double-word helpers).
 template <class O, class T>
 hit<T> exact_undecided(const ray<T>& r, const vec3<T>& v0, const vec3<T>& v1, const vec3<T>& v2) noexcept;
@@ -1214,13 +1228,9 @@ RTRI_INLINE hit<float> exact_filter_float(const ray<float>& r, const vec3<float>
   // Mixed signs certified: one of u·det, v·det, w·det certainly negative and one certainly
   // positive. Then whatever det's sign, some edge value has the opposite sign (and det = 0 is
   // a miss too): a miss without det's sign (§ 6.2, Lemma M), so off the chain through sgn.
-  // Bw ≥ Bu, Bv in both tiers (§ 6.2), so min(nu, nv, nw) + Bw < 0 certifies a negative one and
-  // Bw − max(nu, nv, nw) < 0 a positive one (the minima and maxima are exact, and a rounded
-  // sum has the sign of the exact one); both hold when the larger of the two sums is negative.
-  const W mn_uv = k.nu < k.nv ? k.nu : k.nv, mx_uv = k.nu > k.nv ? k.nu : k.nv;
-  const W mn = mn_uv < nw ? mn_uv : nw, mx = mx_uv > nw ? mx_uv : nw;
-  const W out_lo = mn + Bw, out_hi = Bw - mx;
-  const bool edges_out = (out_lo > out_hi ? out_lo : out_hi) < W(0);
+  // Bw ≥ Bu, Bv in both tiers (§ 6.2), so a value below −Bw is certainly negative and one above
+  // Bw certainly positive (mixed_signs).
+  const bool edges_out = mixed_signs(k.nu, k.nv, nw, Bw);
   const hit<float> miss{false, 0.0f, 0.0f, 0.0f};
   // Most misses are decided here, before the division and the output enclosures: certified
   // mixed edge signs, or a certified det on the wrong side (§ 6.2). Returning early skips the
@@ -1947,14 +1957,11 @@ RTRI_INLINE hit<T> watertight_kernel(const ray<T>& r, const vec3<T>& v0, const v
   const W V = sz * wt_edge(Ap, Aq, Cp, Cq);   // Ax·Cy − Ay·Cx
   const W Wt = sz * wt_edge(Bp, Bq, Ap, Aq);  // Bx·Ay − By·Ax
 
-  // Closed triangle: mixed signs are a miss (a 0 goes with either sign): min(U, V, Wt) < 0 and
-  // max(U, V, Wt) > 0, one comparison of max(min, −max) with 0, so one branch (GCC 12 made two
-  // of the two tests, each mispredicted on random input). The minima and maxima are selections,
-  // each one of its operands; a NaN among U, V, Wt may hide a mixed sign here, and then fails
-  // the det test below, whose comparisons are all false on NaN: a miss either way.
-  const W mn_uv = U < V ? U : V, mx_uv = U > V ? U : V;
-  const W mn = mn_uv < Wt ? mn_uv : Wt, nmx = -(mx_uv > Wt ? mx_uv : Wt);
-  if ((mn > nmx ? mn : nmx) < W(0)) return miss;
+  // Closed triangle: mixed signs are a miss (a 0 goes with either sign), tested with one branch
+  // (mixed_signs with B = 0; GCC 12 made two of `neg & pos`, each mispredicted on random input).
+  // A NaN among U, V, Wt may hide a mixed sign there, and then fails the det test below, whose
+  // comparisons are all false on NaN: a miss either way.
+  if (mixed_signs(U, V, Wt, W(0))) return miss;
   // With equal signs the sum has the exact det's sign, and is 0 only when all three are.
   const W det = (U + V) + Wt;
   bool ok;
