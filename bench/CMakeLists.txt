@@ -8,9 +8,10 @@ target_compile_features(kernels_bench PRIVATE cxx_std_17)
 target_compile_options(kernels_bench PRIVATE -Wall -Wextra -Wpedantic -Werror)
 target_link_libraries(kernels_bench PRIVATE rtri::rtri benchmark::benchmark rapidcheck)
 
-# A smoke run keeps the benchmark from rotting; it asserts nothing about speed.
+# A smoke run keeps the benchmark from rotting (every kernel, in every order); it asserts
+# nothing about speed.
 if(RTRI_BUILD_TESTS)
-  add_test(NAME bench.smoke COMMAND kernels_bench --cases 64 --benchmark_min_time=0.001
+  add_test(NAME bench.smoke COMMAND kernels_bench --cases 64 --order all --benchmark_min_time=0.001
                                     --benchmark_filter=typical)
 endif()
 

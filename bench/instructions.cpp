@@ -1,12 +1,15 @@
 // One kernel over N cases of one family, for valgrind --tool=callgrind (bench/instructions.sh):
 // instruction counts are repeatable whatever else the machine does, unlike times.
-//   instructions <family> <float|double> <fast|exact|watertight> [N]
+//   instructions <family> <float|double> <fast|exact|watertight|mt_branchfree> [N]
+// mt_branchfree is the branch-free Möller–Trumbore reference of bench/mt_branchfree.hpp.
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <type_traits>
 
 #include "generators.hpp"
+#include "mt_branchfree.hpp"
 #include "rtri.hpp"
 
 namespace {
@@ -16,6 +19,16 @@ struct exact : rtri::defaults {
 struct watertight : rtri::defaults {
   static constexpr rtri::mode mode = rtri::mode::watertight;
 };
+struct mt_branchfree : rtri::defaults {};  // a tag: call() runs the reference for it
+
+template <class O, class T>
+inline rtri::hit<T> call(const rtri_test::tri_case<T>& c) {
+  if constexpr (std::is_same_v<O, mt_branchfree>) {
+    return rtri_bench::mt_branchfree(c.r, c.v0, c.v1, c.v2);
+  } else {
+    return rtri::intersect<O>(c.r, c.v0, c.v1, c.v2);
+  }
+}
 
 template <class O, class T>
 #if defined(__GNUC__)
@@ -24,7 +37,7 @@ __attribute__((noinline))
 long run_kernel(const std::vector<rtri_test::tri_case<T>>& cs) {
   long hits = 0;
   for (const auto& c : cs) {
-    const rtri::hit<T> h = rtri::intersect<O>(c.r, c.v0, c.v1, c.v2);
+    const rtri::hit<T> h = call<O>(c);
     hits += h.hit;
     volatile T sink = h.t + h.u + h.v;
     (void)sink;
@@ -37,9 +50,10 @@ int run(const char* family, const char* kernel, std::size_t n) {
   for (const auto& f : rtri_test::families<T>()) {
     if (std::strcmp(f.name, family) != 0) continue;
     const auto cs = rtri_test::sample(f, n, 20261213);
-    const long hits = std::strcmp(kernel, "exact") == 0        ? run_kernel<exact>(cs)
-                      : std::strcmp(kernel, "watertight") == 0 ? run_kernel<watertight>(cs)
-                                                               : run_kernel<rtri::defaults>(cs);
+    const long hits = std::strcmp(kernel, "exact") == 0           ? run_kernel<exact>(cs)
+                      : std::strcmp(kernel, "watertight") == 0    ? run_kernel<watertight>(cs)
+                      : std::strcmp(kernel, "mt_branchfree") == 0 ? run_kernel<mt_branchfree>(cs)
+                                                                  : run_kernel<rtri::defaults>(cs);
     std::printf("%s %s %s: %zu cases, %ld hits\n", family, rtri_test::precision_name<T>(), kernel,
                 n, hits);
     return 0;
@@ -51,7 +65,8 @@ int run(const char* family, const char* kernel, std::size_t n) {
 
 int main(int argc, char** argv) {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: instructions <family> <float|double> <fast|exact|watertight> [N]\n");
+    std::fprintf(stderr,
+                 "usage: instructions <family> <float|double> <fast|exact|watertight|mt_branchfree> [N]\n");
     return 2;
   }
   const std::size_t n = argc > 4 ? std::strtoul(argv[4], nullptr, 10) : 20000;

@@ -3,9 +3,11 @@
 // Each benchmark runs one kernel over the same N pre-generated cases of a family (the
 // generators of tests/property/generators.hpp, fixed seed). The table printed at the end gives
 // ns per test and the ratio to fast float with default options on the same family, all from this
-// run; and, for exact mode, how often the exact fallback ran.
-//   bench/kernels_bench [--cases N] [--order varied|fixed] [google-benchmark flags]
-// N (default 4096) must be a power of two. --order: see g_fixed_order below (default varied).
+// run; and, for exact mode, how often the exact fallback ran. Beside rtri's modes runs
+// mt_branchfree (bench/mt_branchfree.hpp), Möller–Trumbore arithmetic with no branch at all, as
+// a reference whose time does not depend on the order of the tests.
+//   bench/kernels_bench [--cases N] [--order varied|fixed|coherent|all] [google-benchmark flags]
+// N (default 4096) must be a power of two. --order: see `enum class order` below (default varied).
 static long g_fallbacks = 0;
 #define RTRI_FALLBACK_COUNTER g_fallbacks
 #include <benchmark/benchmark.h>
@@ -18,6 +20,7 @@ static long g_fallbacks = 0;
 #include <vector>
 
 #include "generators.hpp"
+#include "mt_branchfree.hpp"
 #include "rtri.hpp"
 
 namespace {
@@ -55,8 +58,9 @@ struct row {
 };
 std::map<std::string, row> g_rows;  // key: family/precision/kernel
 
-// The order of the tests within a pass. A pass is one sweep over the N cases; every pass takes
-// them in the order i_j = (c + a·j) mod N (N a power of two, a odd: a permutation).
+// The order of the tests within a pass. A pass is one sweep over the N cases; in varied and
+// fixed order it takes them in the order i_j = (c + a·j) mod N (N a power of two, a odd: a
+// permutation).
 //   varied (default): (a, c) change from pass to pass, through 64 pairs. The case set is the same
 //     and stays in the L2 cache, but the sequence of outcomes does not repeat for 64 passes, so the
 //     branch predictor cannot learn it: as on a renderer's stream of rays, where no sequence of
@@ -64,47 +68,99 @@ std::map<std::string, row> g_rows;  // key: family/precision/kernel
 //   fixed: a = 1, c = 0 on every pass, the same sequence each time. A predictor with a long
 //     history learns much of a sequence of 4096 outcomes (docs/robustness.md § 1.2 measures how
 //     much), which favours kernels with many data-dependent branches; kept to show that regime.
-bool g_fixed_order = false;
+//   coherent: the cases in groups of G = min(32, N) consecutive ones; a pass takes the groups in
+//     an order that changes from pass to pass (as varied does with the cases), and runs each
+//     group k_coherent_repeats = 8 times in a row before the next. A short sequence that comes
+//     back at once is what neighbouring coherent rays give (each meets the same few triangles in
+//     the same way as the ray before), and a predictor learns it in a repeat or two: well-
+//     predicted branches without a memory of thousands of outcomes. Repeating the same cases,
+//     rather than moving each ray a little, keeps every family's cases as they are (a moved
+//     boundary ray is no longer on the boundary). A pass is 8N tests.
+//   all: every benchmark in each of the three orders, in one run (with
+//     --benchmark_enable_random_interleaving=true the repetitions of all of them are interleaved,
+//     so that the three orders see the same changes of a shared machine's speed).
+enum class order { varied, fixed, coherent };
+constexpr const char* order_name(order o) {
+  return o == order::varied ? "varied" : o == order::fixed ? "fixed" : "coherent";
+}
+std::vector<order> g_orders{order::varied};
+constexpr std::size_t k_coherent_repeats = 8;
 
-template <class O, class T>
-void run_kernel(benchmark::State& state, const rtri_test::family<T>* f, const char* kernel) {
+std::size_t tests_per_pass(order o) {
+  return o == order::coherent ? k_coherent_repeats * g_cases : g_cases;
+}
+
+struct rtri_kernel {
+  template <class O, class T>
+  static rtri::hit<T> run(const rtri_test::tri_case<T>& c) noexcept {
+    return rtri::intersect<O>(c.r, c.v0, c.v1, c.v2);
+  }
+};
+struct mt_kernel {
+  template <class O, class T>
+  static rtri::hit<T> run(const rtri_test::tri_case<T>& c) noexcept {
+    return rtri_bench::mt_branchfree(c.r, c.v0, c.v1, c.v2);
+  }
+};
+
+template <class K, class O, class T>
+void run_kernel(benchmark::State& state, const rtri_test::family<T>* f, order o) {
   const auto& cs = cases(*f);
   const std::size_t n = cs.size(), mask = n - 1;
   long hits = 0;
   const long before = g_fallbacks;
   std::size_t pass = 0;
+  auto test = [&](std::size_t i) {
+    const rtri::hit<T> h = K::template run<O, T>(cs[i]);
+    hits += h.hit;
+    benchmark::DoNotOptimize(h);
+  };
   for (auto _ : state) {
     const std::size_t k = pass++ % 64;
-    const std::size_t a = g_fixed_order ? 1 : 2 * ((k * 2654435761u) % (n / 2)) + 1;
-    std::size_t i = g_fixed_order ? 0 : k * 977;
-    for (std::size_t j = 0; j < n; ++j, i += a) {
-      const auto& c = cs[i & mask];
-      const rtri::hit<T> h = rtri::intersect<O>(c.r, c.v0, c.v1, c.v2);
-      hits += h.hit;
-      benchmark::DoNotOptimize(h);
+    if (o == order::coherent) {
+      const std::size_t g = n < 32 ? n : 32, groups = n / g, gmask = groups - 1;
+      const std::size_t a = 2 * ((k * 2654435761u) % (groups > 1 ? groups / 2 : 1)) + 1;
+      std::size_t j = k * 977;
+      for (std::size_t q = 0; q < groups; ++q, j += a) {
+        const std::size_t first = (j & gmask) * g;
+        for (std::size_t rep = 0; rep < k_coherent_repeats; ++rep) {
+          for (std::size_t i = first; i < first + g; ++i) test(i);
+        }
+      }
+    } else {
+      const bool fixed = o == order::fixed;
+      const std::size_t a = fixed ? 1 : 2 * ((k * 2654435761u) % (n / 2)) + 1;
+      std::size_t i = fixed ? 0 : k * 977;
+      for (std::size_t j = 0; j < n; ++j, i += a) test(i & mask);
     }
   }
   benchmark::DoNotOptimize(hits);
-  const double tests = double(state.iterations()) * double(cs.size());
+  const double per_pass = double(tests_per_pass(o));
+  const double tests = double(state.iterations()) * per_pass;
   state.counters["fallback_rate"] = double(g_fallbacks - before) / tests;
   state.counters["hit_rate"] = double(hits) / tests;
-  (void)kernel;
+  state.counters["tests_per_pass"] = per_pass;
 }
 
+// Benchmark names: family/precision/kernel/order.
 template <class T>
 void register_all() {
   for (const auto& f : rtri_test::families<T>()) {
-    const std::string base = std::string(f.name) + "/" + rtri_test::precision_name<T>() + "/";
-    benchmark::RegisterBenchmark((base + "fast").c_str(), run_kernel<rtri::defaults, T>, &f, "fast");
-    benchmark::RegisterBenchmark((base + "exact").c_str(), run_kernel<exact, T>, &f, "exact");
-    benchmark::RegisterBenchmark((base + "exact_unique").c_str(), run_kernel<exact_unique, T>, &f,
-                                 "exact_unique");
-    benchmark::RegisterBenchmark((base + "watertight").c_str(), run_kernel<watertight, T>, &f,
-                                 "watertight");
-    benchmark::RegisterBenchmark((base + "fast_shadow").c_str(), run_kernel<fast_shadow, T>, &f,
-                                 "fast_shadow");
-    benchmark::RegisterBenchmark((base + "exact_shadow").c_str(), run_kernel<exact_shadow, T>, &f,
-                                 "exact_shadow");
+    for (const order o : g_orders) {
+      const std::string base = std::string(f.name) + "/" + rtri_test::precision_name<T>() + "/";
+      const rtri_test::family<T>* fp = &f;
+      auto add = [&](const char* kernel, void (*fn)(benchmark::State&, const rtri_test::family<T>*, order)) {
+        benchmark::RegisterBenchmark((base + kernel + "/" + order_name(o)).c_str(),
+                                     [fn, fp, o](benchmark::State& st) { fn(st, fp, o); });
+      };
+      add("fast", run_kernel<rtri_kernel, rtri::defaults, T>);
+      add("exact", run_kernel<rtri_kernel, exact, T>);
+      add("exact_unique", run_kernel<rtri_kernel, exact_unique, T>);
+      add("watertight", run_kernel<rtri_kernel, watertight, T>);
+      add("fast_shadow", run_kernel<rtri_kernel, fast_shadow, T>);
+      add("exact_shadow", run_kernel<rtri_kernel, exact_shadow, T>);
+      add("mt_branchfree", run_kernel<mt_kernel, rtri::defaults, T>);
+    }
   }
 }
 
@@ -118,41 +174,58 @@ class table_reporter : public benchmark::ConsoleReporter {
       }
       row& w = g_rows[r.run_name.function_name];
       // With repetitions the median aggregate overwrites the individual runs.
-      w.ns = r.GetAdjustedRealTime() / double(g_cases);
+      const auto per_pass = r.counters.find("tests_per_pass");
+      if (per_pass == r.counters.end() || per_pass->second.value <= 0) continue;
+      w.ns = r.GetAdjustedRealTime() / per_pass->second.value;
       auto it = r.counters.find("fallback_rate");
       if (it != r.counters.end()) w.fallback_rate = it->second.value;
     }
   }
 };
 
+struct name_parts {
+  std::string fam, prec, kern, ord;
+};
+name_parts split(const std::string& name) {
+  name_parts p;
+  std::size_t a = name.find('/'), b = name.find('/', a + 1), c = name.rfind('/');
+  p.fam = name.substr(0, a);
+  p.prec = name.substr(a + 1, b - a - 1);
+  p.kern = name.substr(b + 1, c - b - 1);
+  p.ord = name.substr(c + 1);
+  return p;
+}
+
 void print_table() {
-  std::printf("\n| family | precision | kernel | ns/test | ratio to fast float | exact fallbacks per test |\n");
-  std::printf("|---|---|---|---:|---:|---:|\n");
+  std::printf("\n| family | precision | kernel | order | ns/test | ratio to fast float | exact fallbacks per test |\n");
+  std::printf("|---|---|---|---|---:|---:|---:|\n");
   for (const auto& [name, w] : g_rows) {
-    const std::string fam = name.substr(0, name.find('/'));
-    const std::string rest = name.substr(name.find('/') + 1);
-    const std::string prec = rest.substr(0, rest.find('/'));
-    const std::string kern = rest.substr(rest.find('/') + 1);
-    const auto ref = g_rows.find(fam + "/float/fast");
+    const name_parts p = split(name);
+    const auto ref = g_rows.find(p.fam + "/float/fast/" + p.ord);
     const double ratio = ref != g_rows.end() && ref->second.ns > 0 ? w.ns / ref->second.ns : 0;
     char fb[32] = "-";
-    if (kern.compare(0, 5, "exact") == 0) std::snprintf(fb, sizeof fb, "%.2e", w.fallback_rate);
-    std::printf("| %s | %s | %s | %.2f | %.2f | %s |\n", fam.c_str(), prec.c_str(), kern.c_str(),
-                w.ns, ratio, fb);
+    if (p.kern.compare(0, 5, "exact") == 0) std::snprintf(fb, sizeof fb, "%.2e", w.fallback_rate);
+    std::printf("| %s | %s | %s | %s | %.2f | %.2f | %s |\n", p.fam.c_str(), p.prec.c_str(),
+                p.kern.c_str(), p.ord.c_str(), w.ns, ratio, fb);
   }
-  // The worst family of each robust kernel, against fast float on that family.
+  // The worst family of each robust kernel, against fast float on that family, in each order.
   std::map<std::string, std::pair<double, std::string>> worst;
   for (const auto& [name, w] : g_rows) {
-    const std::string fam = name.substr(0, name.find('/'));
-    const std::string rest = name.substr(name.find('/') + 1);
-    const auto ref = g_rows.find(fam + "/float/fast");
-    if (ref == g_rows.end() || ref->second.ns <= 0 || rest.find("fast") != std::string::npos) continue;
+    const name_parts p = split(name);
+    const auto ref = g_rows.find(p.fam + "/float/fast/" + p.ord);
+    if (ref == g_rows.end() || ref->second.ns <= 0 || p.kern.find("fast") != std::string::npos ||
+        p.kern == "mt_branchfree")
+      continue;
     const double ratio = w.ns / ref->second.ns;
-    auto& slot = worst[rest];
-    if (ratio > slot.first) slot = {ratio, fam};
+    auto& slot = worst[p.prec + "/" + p.kern + "/" + p.ord];
+    if (ratio > slot.first) slot = {ratio, p.fam};
   }
-  std::printf("\n| kernel | worst family | ratio to fast float there |\n|---|---|---:|\n");
-  for (const auto& [k, v] : worst) std::printf("| %s | %s | %.2f |\n", k.c_str(), v.second.c_str(), v.first);
+  std::printf("\n| kernel | order | worst family | ratio to fast float there |\n|---|---|---|---:|\n");
+  for (const auto& [k, v] : worst) {
+    const std::size_t c = k.rfind('/');
+    std::printf("| %s | %s | %s | %.2f |\n", k.substr(0, c).c_str(), k.substr(c + 1).c_str(),
+                v.second.c_str(), v.first);
+  }
 }
 
 }  // namespace
@@ -168,11 +241,18 @@ int main(int argc, char** argv) {
       }
     } else if (std::strcmp(argv[i], "--order") == 0 && i + 1 < argc) {
       const char* o = argv[++i];
-      if (std::strcmp(o, "fixed") != 0 && std::strcmp(o, "varied") != 0) {
-        std::fprintf(stderr, "kernels_bench: --order takes fixed or varied\n");
+      if (std::strcmp(o, "varied") == 0) {
+        g_orders = {order::varied};
+      } else if (std::strcmp(o, "fixed") == 0) {
+        g_orders = {order::fixed};
+      } else if (std::strcmp(o, "coherent") == 0) {
+        g_orders = {order::coherent};
+      } else if (std::strcmp(o, "all") == 0) {
+        g_orders = {order::varied, order::fixed, order::coherent};
+      } else {
+        std::fprintf(stderr, "kernels_bench: --order takes varied, fixed, coherent or all\n");
         return 2;
       }
-      g_fixed_order = std::strcmp(o, "fixed") == 0;
     } else {
       args.push_back(argv[i]);
     }
