@@ -2,10 +2,10 @@
 //
 // Each benchmark runs one kernel over the same N pre-generated cases of a family (the
 // generators of tests/property/generators.hpp, fixed seed). The table printed at the end gives
-// ns per test and the ratio to fast float with default options on the same family, all from this
-// run; and, for exact mode, how often the exact fallback ran. Beside rtri's modes runs
-// mt_branchfree (bench/mt_branchfree.hpp), Möller–Trumbore arithmetic with no branch at all, as
-// a reference whose time does not depend on the order of the tests.
+// ns per test and the ratio to fast float with default options on the same family in the same
+// order, all from this run; and, for exact mode, how often the exact fallback ran. Beside rtri's
+// modes runs mt_branchfree (bench/mt_branchfree.hpp), Möller–Trumbore arithmetic with no branch
+// at all, as a reference that no branch predictor helps or hinders.
 //   bench/kernels_bench [--cases N] [--order varied|fixed|coherent|all] [google-benchmark flags]
 // N (default 4096) must be a power of two. --order: see `enum class order` below (default varied).
 static long g_fallbacks = 0;
@@ -56,7 +56,7 @@ struct row {
   double ns = 0;
   double fallback_rate = -1;
 };
-std::map<std::string, row> g_rows;  // key: family/precision/kernel
+std::map<std::string, row> g_rows;  // key: family/precision/kernel/order
 
 // The order of the tests within a pass. A pass is one sweep over the N cases; in varied and
 // fixed order it takes them in the order i_j = (c + a·j) mod N (N a power of two, a odd: a
@@ -72,10 +72,10 @@ std::map<std::string, row> g_rows;  // key: family/precision/kernel
 //     an order that changes from pass to pass (as varied does with the cases), and runs each
 //     group k_coherent_repeats = 8 times in a row before the next. A short sequence that comes
 //     back at once is what neighbouring coherent rays give (each meets the same few triangles in
-//     the same way as the ray before), and a predictor learns it in a repeat or two: well-
-//     predicted branches without a memory of thousands of outcomes. Repeating the same cases,
-//     rather than moving each ray a little, keeps every family's cases as they are (a moved
-//     boundary ray is no longer on the boundary). A pass is 8N tests.
+//     the same way as the ray before), which a predictor can learn from the repeats without a
+//     memory of thousands of outcomes. Repeating the same cases, rather than moving each ray a
+//     little, keeps every family's cases as they are (a moved boundary ray is no longer on the
+//     boundary). A pass is 8N tests. With N ≤ 32 there is one group: fixed order, 8 times.
 //   all: every benchmark in each of the three orders, in one run (with
 //     --benchmark_enable_random_interleaving=true the repetitions of all of them are interleaved,
 //     so that the three orders see the same changes of a shared machine's speed).
@@ -172,10 +172,11 @@ class table_reporter : public benchmark::ConsoleReporter {
       if (r.run_type != Run::RT_Aggregate || r.aggregate_name != "median") {
         if (r.run_type == Run::RT_Aggregate) continue;
       }
-      row& w = g_rows[r.run_name.function_name];
-      // With repetitions the median aggregate overwrites the individual runs.
+      // A run without the counter (one that was skipped with an error) gets no row.
       const auto per_pass = r.counters.find("tests_per_pass");
       if (per_pass == r.counters.end() || per_pass->second.value <= 0) continue;
+      // With repetitions the median aggregate overwrites the individual runs.
+      row& w = g_rows[r.run_name.function_name];
       w.ns = r.GetAdjustedRealTime() / per_pass->second.value;
       auto it = r.counters.find("fallback_rate");
       if (it != r.counters.end()) w.fallback_rate = it->second.value;
