@@ -6,8 +6,8 @@
 // depends on whether the branch predictor can learn the outcomes (kernels_bench --order). This
 // reference cannot branch: every value is computed, the conditions are combined with `&`, and
 // the outputs are chosen with integer masks on their bits, which compilers do not turn into
-// jumps. The order of the tests then changes its time only through memory access (1–2 ns per
-// test slower in varied order, docs/robustness.md § 1.2), and it shows what rtri's modes cost
+// jumps. The order of the tests then changes its time only through memory access (0.5–1.7 ns
+// per test slower in varied order, docs/robustness.md § 1.2), and it shows what rtri's modes cost
 // against Möller–Trumbore arithmetic alone: fast mode's own solve, without its
 // relative threshold, its non-finite probe and its three divisions (one reciprocal here).
 //
