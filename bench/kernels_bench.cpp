@@ -146,9 +146,9 @@ void run_kernel(benchmark::State& state, const rtri_test::family<T>* f, order o)
 template <class T>
 void register_all() {
   for (const auto& f : rtri_test::families<T>()) {
+    const std::string base = std::string(f.name) + "/" + rtri_test::precision_name<T>() + "/";
+    const rtri_test::family<T>* fp = &f;
     for (const order o : g_orders) {
-      const std::string base = std::string(f.name) + "/" + rtri_test::precision_name<T>() + "/";
-      const rtri_test::family<T>* fp = &f;
       auto add = [&](const char* kernel, void (*fn)(benchmark::State&, const rtri_test::family<T>*, order)) {
         benchmark::RegisterBenchmark((base + kernel + "/" + order_name(o)).c_str(),
                                      [fn, fp, o](benchmark::State& st) { fn(st, fp, o); });
