@@ -1,6 +1,7 @@
 // One kernel over N cases of one family, for valgrind --tool=callgrind (bench/instructions.sh):
 // instruction counts are repeatable whatever else the machine does, unlike times.
 //   instructions <family> <float|double> <fast|exact|watertight|mt_branchfree> [N]
+// <family> may also be a family's hits or misses (typical_hits, typical_misses: bench/subsets.hpp).
 // mt_branchfree is the branch-free Möller–Trumbore reference of bench/mt_branchfree.hpp.
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +12,7 @@
 #include "generators.hpp"
 #include "mt_branchfree.hpp"
 #include "rtri.hpp"
+#include "subsets.hpp"
 
 namespace {
 struct exact : rtri::defaults {
@@ -47,19 +49,20 @@ long run_kernel(const std::vector<rtri_test::tri_case<T>>& cs) {
 
 template <class T>
 int run(const char* family, const char* kernel, std::size_t n) {
-  for (const auto& f : rtri_test::families<T>()) {
-    if (std::strcmp(f.name, family) != 0) continue;
-    const auto cs = rtri_test::sample(f, n, 20261213);
-    const long hits = std::strcmp(kernel, "exact") == 0           ? run_kernel<exact>(cs)
-                      : std::strcmp(kernel, "watertight") == 0    ? run_kernel<watertight>(cs)
-                      : std::strcmp(kernel, "mt_branchfree") == 0 ? run_kernel<mt_branchfree>(cs)
-                                                                  : run_kernel<rtri::defaults>(cs);
-    std::printf("%s %s %s: %zu cases, %ld hits\n", family, rtri_test::precision_name<T>(), kernel,
-                n, hits);
-    return 0;
+  const rtri_test::family<T>* f = nullptr;
+  rtri_bench::subset s = rtri_bench::subset::all;
+  if (!rtri_bench::find_subset<T>(family, f, s)) {
+    std::fprintf(stderr, "unknown family %s\n", family);
+    return 2;
   }
-  std::fprintf(stderr, "unknown family %s\n", family);
-  return 2;
+  const auto cs = rtri_bench::subset_cases(*f, s, n);
+  const long hits = std::strcmp(kernel, "exact") == 0           ? run_kernel<exact>(cs)
+                    : std::strcmp(kernel, "watertight") == 0    ? run_kernel<watertight>(cs)
+                    : std::strcmp(kernel, "mt_branchfree") == 0 ? run_kernel<mt_branchfree>(cs)
+                                                                : run_kernel<rtri::defaults>(cs);
+  std::printf("%s %s %s: %zu cases, %ld hits\n", family, rtri_test::precision_name<T>(), kernel, n,
+              hits);
+  return 0;
 }
 }  // namespace
 

@@ -8,6 +8,9 @@
 // at all, as a reference that no branch predictor helps or hinders.
 //   bench/kernels_bench [--cases N] [--order varied|fixed|coherent|all] [google-benchmark flags]
 // N (default 4096) must be a power of two. --order: see `enum class order` below (default varied).
+// The typical family also runs split into its misses and its hits (typical_misses, typical_hits:
+// bench/subsets.hpp); the exit status is 1 when exact mode does not hit every case of the one and
+// none of the other.
 static long g_fallbacks = 0;
 #define RTRI_FALLBACK_COUNTER g_fallbacks
 #include <benchmark/benchmark.h>
@@ -22,6 +25,7 @@ static long g_fallbacks = 0;
 #include "generators.hpp"
 #include "mt_branchfree.hpp"
 #include "rtri.hpp"
+#include "subsets.hpp"
 
 namespace {
 
@@ -44,17 +48,22 @@ struct exact_shadow : exact {
 
 std::size_t g_cases = 4096;
 
+using rtri_bench::subset;
+using rtri_bench::subset_suffix;
+
+// The cases of a family or of its subset (bench/subsets.hpp), drawn once per run.
 template <class T>
-const std::vector<rtri_test::tri_case<T>>& cases(const rtri_test::family<T>& f) {
+const std::vector<rtri_test::tri_case<T>>& cases(const rtri_test::family<T>& f, subset s) {
   static std::map<std::string, std::vector<rtri_test::tri_case<T>>> cache;
-  auto& v = cache[f.name];
-  if (v.empty()) v = rtri_test::sample(f, g_cases, 20261213);
+  auto& v = cache[std::string(f.name) + subset_suffix(s)];
+  if (v.empty()) v = rtri_bench::subset_cases(f, s, g_cases);
   return v;
 }
 
 struct row {
   double ns = 0;
   double fallback_rate = -1;
+  double hit_rate = -1;
 };
 std::map<std::string, row> g_rows;  // key: family/precision/kernel/order
 
@@ -104,8 +113,8 @@ struct mt_kernel {
 };
 
 template <class K, class O, class T>
-void run_kernel(benchmark::State& state, const rtri_test::family<T>* f, order o) {
-  const auto& cs = cases(*f);
+void run_kernel(benchmark::State& state, const rtri_test::family<T>* f, subset s, order o) {
+  const auto& cs = cases(*f, s);
   const std::size_t n = cs.size(), mask = n - 1;
   long hits = 0;
   const long before = g_fallbacks;
@@ -142,24 +151,31 @@ void run_kernel(benchmark::State& state, const rtri_test::family<T>* f, order o)
   state.counters["tests_per_pass"] = per_pass;
 }
 
-// Benchmark names: family/precision/kernel/order.
+// Benchmark names: family/precision/kernel/order; the typical family also as typical_hits and
+// typical_misses (bench/subsets.hpp).
 template <class T>
 void register_all() {
   for (const auto& f : rtri_test::families<T>()) {
-    const std::string base = std::string(f.name) + "/" + rtri_test::precision_name<T>() + "/";
     const rtri_test::family<T>* fp = &f;
-    for (const order o : g_orders) {
-      auto add = [&](const char* kernel, void (*fn)(benchmark::State&, const rtri_test::family<T>*, order)) {
-        benchmark::RegisterBenchmark((base + kernel + "/" + order_name(o)).c_str(),
-                                     [fn, fp, o](benchmark::State& st) { fn(st, fp, o); });
-      };
-      add("fast", run_kernel<rtri_kernel, rtri::defaults, T>);
-      add("exact", run_kernel<rtri_kernel, exact, T>);
-      add("exact_unique", run_kernel<rtri_kernel, exact_unique, T>);
-      add("watertight", run_kernel<rtri_kernel, watertight, T>);
-      add("fast_shadow", run_kernel<rtri_kernel, fast_shadow, T>);
-      add("exact_shadow", run_kernel<rtri_kernel, exact_shadow, T>);
-      add("mt_branchfree", run_kernel<mt_kernel, rtri::defaults, T>);
+    std::vector<subset> subsets{subset::all};
+    if (std::strcmp(f.name, "typical") == 0) subsets = {subset::all, subset::hits, subset::misses};
+    for (const subset s : subsets) {
+      const std::string base = std::string(f.name) + subset_suffix(s) + "/" +
+                               rtri_test::precision_name<T>() + "/";
+      for (const order o : g_orders) {
+        auto add = [&](const char* kernel,
+                       void (*fn)(benchmark::State&, const rtri_test::family<T>*, subset, order)) {
+          benchmark::RegisterBenchmark((base + kernel + "/" + order_name(o)).c_str(),
+                                       [fn, fp, s, o](benchmark::State& st) { fn(st, fp, s, o); });
+        };
+        add("fast", run_kernel<rtri_kernel, rtri::defaults, T>);
+        add("exact", run_kernel<rtri_kernel, exact, T>);
+        add("exact_unique", run_kernel<rtri_kernel, exact_unique, T>);
+        add("watertight", run_kernel<rtri_kernel, watertight, T>);
+        add("fast_shadow", run_kernel<rtri_kernel, fast_shadow, T>);
+        add("exact_shadow", run_kernel<rtri_kernel, exact_shadow, T>);
+        add("mt_branchfree", run_kernel<mt_kernel, rtri::defaults, T>);
+      }
     }
   }
 }
@@ -180,6 +196,8 @@ class table_reporter : public benchmark::ConsoleReporter {
       w.ns = r.GetAdjustedRealTime() / per_pass->second.value;
       auto it = r.counters.find("fallback_rate");
       if (it != r.counters.end()) w.fallback_rate = it->second.value;
+      it = r.counters.find("hit_rate");
+      if (it != r.counters.end()) w.hit_rate = it->second.value;
     }
   }
 };
@@ -214,8 +232,9 @@ void print_table() {
   for (const auto& [name, w] : g_rows) {
     const name_parts p = split(name);
     const auto ref = g_rows.find(p.fam + "/float/fast/" + p.ord);
+    // typical_hits and typical_misses are parts of a family, not families.
     if (ref == g_rows.end() || ref->second.ns <= 0 || p.kern.find("fast") != std::string::npos ||
-        p.kern == "mt_branchfree")
+        p.kern == "mt_branchfree" || p.fam == "typical_hits" || p.fam == "typical_misses")
       continue;
     const double ratio = w.ns / ref->second.ns;
     auto& slot = worst[p.prec + "/" + p.kern + "/" + p.ord];
@@ -227,6 +246,23 @@ void print_table() {
     std::printf("| %s | %s | %s | %.2f |\n", k.substr(0, c).c_str(), k.substr(c + 1).c_str(),
                 v.second.c_str(), v.first);
   }
+}
+
+// The subsets hold what they claim: exact mode (the kernel that chose them) hits every case of
+// typical_hits and none of typical_misses, in every order and precision. Returns the number of
+// rows that do not.
+int check_subsets() {
+  int bad = 0;
+  for (const auto& [name, w] : g_rows) {
+    const name_parts p = split(name);
+    const bool hits = p.fam == "typical_hits", misses = p.fam == "typical_misses";
+    if ((!hits && !misses) || (p.kern != "exact" && p.kern != "exact_shadow")) continue;
+    if (w.hit_rate != (hits ? 1.0 : 0.0)) {
+      std::fprintf(stderr, "kernels_bench: %s has hit_rate %g\n", name.c_str(), w.hit_rate);
+      ++bad;
+    }
+  }
+  return bad;
 }
 
 }  // namespace
@@ -266,5 +302,5 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&rep);
   print_table();
   benchmark::Shutdown();
-  return 0;
+  return check_subsets() == 0 ? 0 : 1;
 }

@@ -1,0 +1,69 @@
+// Part of a family's cases, for bench/kernels_bench.cpp and bench/instructions.cpp: the hits or
+// the misses of a family, by exact mode's decision (the exact one: tests/property checks it
+// against the rational oracle). A run over one of them shows what a kernel costs on a miss or on
+// a hit; its data-dependent branches all go one way, so it is a decomposition of the family's
+// cost, not a workload of its own. Benchmark and table names append subset_suffix() to the
+// family's name: typical_hits, typical_misses.
+#pragma once
+
+#include <cstddef>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "generators.hpp"
+#include "rtri.hpp"
+
+namespace rtri_bench {
+
+enum class subset { all, hits, misses };
+
+struct subset_exact : rtri::defaults {
+  static constexpr rtri::mode mode = rtri::mode::exact;
+};
+
+inline const char* subset_suffix(subset s) {
+  return s == subset::hits ? "_hits" : s == subset::misses ? "_misses" : "";
+}
+
+/// The n cases of family f that the subset holds: with subset::all the family's sample of n (seed
+/// 20261213); otherwise the first n hits or misses from samples of n with the seeds 20261213,
+/// 20261214, ... Exits with a message when 256 samples do not hold n of them.
+template <class T>
+std::vector<rtri_test::tri_case<T>> subset_cases(const rtri_test::family<T>& f, subset s,
+                                                 std::size_t n) {
+  constexpr unsigned seed = 20261213;
+  if (s == subset::all) return rtri_test::sample(f, n, seed);
+  std::vector<rtri_test::tri_case<T>> v;
+  for (unsigned round = 0; round < 256 && v.size() < n; ++round) {
+    for (const auto& c : rtri_test::sample(f, n, seed + round)) {
+      const bool h = rtri::intersect<subset_exact>(c.r, c.v0, c.v1, c.v2).hit;
+      if (h == (s == subset::hits) && v.size() < n) v.push_back(c);
+    }
+  }
+  if (v.size() < n) {
+    std::fprintf(stderr, "fewer than %zu %s among the cases of %s\n", n,
+                 s == subset::hits ? "hits" : "misses", f.name);
+    std::exit(1);
+  }
+  return v;
+}
+
+/// The family and subset a name such as "typical_hits" denotes; false when no family has it.
+template <class T>
+bool find_subset(const std::string& name, const rtri_test::family<T>*& f, subset& s) {
+  for (const auto& g : rtri_test::families<T>()) {
+    for (const subset t : {subset::all, subset::hits, subset::misses}) {
+      if (name == std::string(g.name) + subset_suffix(t)) {
+        f = &g;
+        s = t;
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+}  // namespace rtri_bench
