@@ -1,7 +1,8 @@
 // One kernel over N cases of one family, for valgrind --tool=callgrind (bench/instructions.sh):
 // instruction counts are repeatable whatever else the machine does, unlike times.
 //   instructions <family> <float|double> <fast|exact|watertight|mt_branchfree> [N]
-// <family> may also be a family's hits or misses (typical_hits, typical_misses: bench/subsets.hpp).
+// <family> may also be a family's hits or misses: its name with _hits or _misses appended
+// (typical_hits, typical_misses; bench/subsets.hpp).
 // mt_branchfree is the branch-free Möller–Trumbore reference of bench/mt_branchfree.hpp.
 #include <cstdio>
 #include <cstdlib>

@@ -1,9 +1,10 @@
 // Part of a family's cases, for bench/kernels_bench.cpp and bench/instructions.cpp: the hits or
 // the misses of a family, by exact mode's decision (the exact one: tests/property checks it
 // against the rational oracle). A run over one of them shows what a kernel costs on a miss or on
-// a hit; its data-dependent branches all go one way, so it is a decomposition of the family's
-// cost, not a workload of its own. Benchmark and table names append subset_suffix() to the
-// family's name: typical_hits, typical_misses.
+// a hit: the outcome is the same for every case (the branches inside a kernel still vary: a miss
+// can leave at different tests), so it is a part of the family's cost, not a workload of its own.
+// Benchmark and table names append subset_suffix() to the family's name: kernels_bench runs
+// typical_hits and typical_misses; bench/instructions.cpp takes any family's.
 #pragma once
 
 #include <cstddef>
@@ -30,7 +31,8 @@ inline const char* subset_suffix(subset s) {
 
 /// The n cases of family f that the subset holds: with subset::all the family's sample of n (seed
 /// 20261213); otherwise the first n hits or misses from samples of n with the seeds 20261213,
-/// 20261214, ... Exits with a message when 256 samples do not hold n of them.
+/// 20261214, ... Exits with a message when 256 samples do not hold n of them (a family with few
+/// hits, such as degenerate, may take all 256 first).
 template <class T>
 std::vector<rtri_test::tri_case<T>> subset_cases(const rtri_test::family<T>& f, subset s,
                                                  std::size_t n) {
@@ -40,7 +42,8 @@ std::vector<rtri_test::tri_case<T>> subset_cases(const rtri_test::family<T>& f, 
   for (unsigned round = 0; round < 256 && v.size() < n; ++round) {
     for (const auto& c : rtri_test::sample(f, n, seed + round)) {
       const bool h = rtri::intersect<subset_exact>(c.r, c.v0, c.v1, c.v2).hit;
-      if (h == (s == subset::hits) && v.size() < n) v.push_back(c);
+      if (h == (s == subset::hits)) v.push_back(c);
+      if (v.size() == n) break;
     }
   }
   if (v.size() < n) {
