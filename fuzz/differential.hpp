@@ -25,7 +25,8 @@
 //   Δt = 1.01·(6.1·ε·m + s·u_T·m) / ((s − 3ε)·|D_z|),   s = |det|/|D_z|,
 //   E  = watertight_t<T>·m_z/|D_z|·(1 + 2^-20), m_z = max |v_i − S| along the axis k_z.
 // Where every |U*|, |V*|, |W*| > ε (and, for double input, hypothesis H2 holds for the computed
-// sheared coordinates), the triangle decision and culling are the exact ones; where moreover
+// sheared coordinates and |D_z| ≥ 2^-1010, so that the step-6 value q·det ≈ 1/D_z is normal),
+// the triangle decision and culling are the exact ones; where moreover
 // tmin + Δt ≤ t* ≤ tmax − Δt the case must hit, and where t* < tmin − Δt − 2E or
 // t* > tmax + Δt + 2E it must miss. A watertight hit's t is within Δt + 2E (+ its rounding to T)
 // of the exact t where that is defined. Invariants (finite t in the interval, u, v ≥ 0, NaN is a
@@ -271,6 +272,12 @@ watertight_band<T> watertight_band_of(const tri_input<T>& c, const rtri_oracle::
   const T dz = sh.kz == 0 ? c.r.dir.x : (sh.kz == 1 ? c.r.dir.y : c.r.dir.z);
   const rational Dz = abs(to_rational(dz));
   if (Dz == 0) return b;
+  // (H2) also asks the step-6 values to be normal: among them fl(q·det) ≈ 1/D_z, from which the
+  // kernel's t bound E is formed. Below 2^-1024 it overflows, E is +inf and the kernel keeps any
+  // hit of the triangle with t clamped into the interval (found by this target, 2026-12-15:
+  // tests/fuzz_replay, FuzzFindingDifferential). The margin 2^-1010 is that of the den test below.
+  // Float input always passes (|D_z| ≥ 2^-149, Lemma R).
+  if (Dz < rtri_test::pow2(-1010)) return b;
   const rational u = rtri_test::unit_roundoff<T>(), lambda = rtri_test::denorm_min<T>();
   const rational delta = 6 * u * m + lambda * (m + 1);
   const rational eps = 2 * delta * (4 * m + delta);
