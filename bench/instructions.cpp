@@ -16,9 +16,7 @@
 #include "subsets.hpp"
 
 namespace {
-struct exact : rtri::defaults {
-  static constexpr rtri::mode mode = rtri::mode::exact;
-};
+using rtri_bench::exact;  // the kernel that chooses the subsets
 struct watertight : rtri::defaults {
   static constexpr rtri::mode mode = rtri::mode::watertight;
 };

@@ -29,9 +29,7 @@ static long g_fallbacks = 0;
 
 namespace {
 
-struct exact : rtri::defaults {
-  static constexpr rtri::mode mode = rtri::mode::exact;
-};
+using rtri_bench::exact;  // the kernel that chooses the subsets
 struct exact_unique : exact {
   static constexpr rtri::edges edges = rtri::edges::unique;
 };
@@ -232,9 +230,9 @@ void print_table() {
   for (const auto& [name, w] : g_rows) {
     const name_parts p = split(name);
     const auto ref = g_rows.find(p.fam + "/float/fast/" + p.ord);
-    // typical_hits and typical_misses are parts of a family, not families.
+    // A family's hits or misses (typical_hits, typical_misses) are parts of it, not families.
     if (ref == g_rows.end() || ref->second.ns <= 0 || p.kern.find("fast") != std::string::npos ||
-        p.kern == "mt_branchfree" || p.fam == "typical_hits" || p.fam == "typical_misses")
+        p.kern == "mt_branchfree" || rtri_bench::subset_of(p.fam) != subset::all)
       continue;
     const double ratio = w.ns / ref->second.ns;
     auto& slot = worst[p.prec + "/" + p.kern + "/" + p.ord];
@@ -255,9 +253,9 @@ int check_subsets() {
   int bad = 0;
   for (const auto& [name, w] : g_rows) {
     const name_parts p = split(name);
-    const bool hits = p.fam == "typical_hits", misses = p.fam == "typical_misses";
-    if ((!hits && !misses) || (p.kern != "exact" && p.kern != "exact_shadow")) continue;
-    if (w.hit_rate != (hits ? 1.0 : 0.0)) {
+    const subset s = rtri_bench::subset_of(p.fam);
+    if (s == subset::all || (p.kern != "exact" && p.kern != "exact_shadow")) continue;
+    if (w.hit_rate != (s == subset::hits ? 1.0 : 0.0)) {
       std::fprintf(stderr, "kernels_bench: %s has hit_rate %g\n", name.c_str(), w.hit_rate);
       ++bad;
     }

@@ -21,7 +21,9 @@ namespace rtri_bench {
 
 enum class subset { all, hits, misses };
 
-struct subset_exact : rtri::defaults {
+/// Exact mode with default options: the kernel that chooses the subsets, and the one
+/// kernels_bench.cpp and instructions.cpp time as "exact".
+struct exact : rtri::defaults {
   static constexpr rtri::mode mode = rtri::mode::exact;
 };
 
@@ -41,7 +43,7 @@ std::vector<rtri_test::tri_case<T>> subset_cases(const rtri_test::family<T>& f, 
   std::vector<rtri_test::tri_case<T>> v;
   for (unsigned round = 0; round < 256 && v.size() < n; ++round) {
     for (const auto& c : rtri_test::sample(f, n, seed + round)) {
-      const bool h = rtri::intersect<subset_exact>(c.r, c.v0, c.v1, c.v2).hit;
+      const bool h = rtri::intersect<exact>(c.r, c.v0, c.v1, c.v2).hit;
       if (h == (s == subset::hits)) v.push_back(c);
       if (v.size() == n) break;
     }
@@ -67,6 +69,14 @@ bool find_subset(const std::string& name, const rtri_test::family<T>*& f, subset
     }
   }
   return false;
+}
+
+/// The subset a family name denotes ("typical_hits": subset::hits); subset::all for a whole
+/// family's name and for a name no family has.
+inline subset subset_of(const std::string& name) {
+  const rtri_test::family<float>* f = nullptr;
+  subset s = subset::all;
+  return find_subset(name, f, s) ? s : subset::all;
 }
 
 }  // namespace rtri_bench

@@ -25,8 +25,8 @@
 //   Δt = 1.01·(6.1·ε·m + s·u_T·m) / ((s − 3ε)·|D_z|),   s = |det|/|D_z|,
 //   E  = watertight_t<T>·m_z/|D_z|·(1 + 2^-20), m_z = max |v_i − S| along the axis k_z.
 // Where every |U*|, |V*|, |W*| > ε (and, for double input, hypothesis H2 holds for the computed
-// sheared coordinates and |D_z| ≥ 2^-1010, so that the step-6 value q·det ≈ 1/D_z is normal),
-// the triangle decision and culling are the exact ones; where moreover
+// sheared coordinates and 2^-1010 ≤ |D_z| ≤ 2^1010, so that the step-6 value q·det ≈ 1/D_z
+// is normal), the triangle decision and culling are the exact ones; where moreover
 // tmin + Δt ≤ t* ≤ tmax − Δt the case must hit, and where t* < tmin − Δt − 2E or
 // t* > tmax + Δt + 2E it must miss. A watertight hit's t is within Δt + 2E (+ its rounding to T)
 // of the exact t where that is defined. Invariants (finite t in the interval, u, v ≥ 0, NaN is a
@@ -273,11 +273,13 @@ watertight_band<T> watertight_band_of(const tri_input<T>& c, const rtri_oracle::
   const rational Dz = abs(to_rational(dz));
   if (Dz == 0) return b;
   // (H2) also asks the step-6 values to be normal: among them fl(q·det) ≈ 1/D_z, from which the
-  // kernel's t bound E is formed. Below 2^-1024 it overflows, E is +inf and the kernel keeps any
-  // hit of the triangle with t clamped into the interval (found by this target, 2026-12-15:
-  // tests/fuzz_replay, FuzzFindingDifferential). The margin 2^-1010 is that of the den test below.
-  // Float input always passes (|D_z| ≥ 2^-149, Lemma R).
-  if (Dz < rtri_test::pow2(-1010)) return b;
+  // kernel's t bound E is formed. Below |D_z| = 2^-1024 it overflows, E is +inf and the kernel
+  // keeps any hit of the triangle with t clamped into the interval (found by this target,
+  // 2026-12-15: tests/fuzz_replay, FuzzFindingDifferential); above 2^1022 it is subnormal and E
+  // loses its relative accuracy. The margins 2^∓1010 are those of the den test below, as the
+  // property suite's band has [2^-1020, 2^1020] (tests/property/watertight_band.hpp). Float input
+  // always passes (2^-149 ≤ |D_z| < 2^128, Lemma R).
+  if (Dz < rtri_test::pow2(-1010) || Dz > rtri_test::pow2(1010)) return b;
   const rational u = rtri_test::unit_roundoff<T>(), lambda = rtri_test::denorm_min<T>();
   const rational delta = 6 * u * m + lambda * (m + 1);
   const rational eps = 2 * delta * (4 * m + delta);

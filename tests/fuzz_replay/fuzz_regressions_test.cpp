@@ -62,7 +62,7 @@ TEST(FuzzFindingWatertight, TheFuzzersOriginalInputSatisfiesEveryRobustnessClaim
   EXPECT_TRUE(rep.ok()) << rtri_fuzz::show_input(c) << rep.text();
 }
 
-// ---- Finding 2 (differential target, 2026-12-15, 17 s into a CI fuzz smoke) ---------------------
+// ---- Finding 3 (differential target, 2026-12-15, 17 s into a CI fuzz smoke) ---------------------
 // mode::watertight, double input outside hypothesis H2 of proofs/05-watertight.md: every direction
 // component is subnormal, and the dominant one, D_z = 1.34e-309, is below 1/DBL_MAX, so the step-6
 // value fl(q·det) ≈ 1/D_z overflows to +inf while det and den = det·D_z are normal. The t bound
@@ -72,32 +72,35 @@ TEST(FuzzFindingWatertight, TheFuzzersOriginalInputSatisfiesEveryRobustnessClaim
 // target's watertight band was wrong: it checked H2 on the sheared coordinates only, not that the
 // step-6 values are normal, and so required a miss here. Fixed in the check (fuzz/differential.hpp:
 // the band now requires |D_z| ≥ 2^-1010, the margin of its other step-6 tests).
+// The fuzzer's input as it found it (the raw input kept in fuzz/corpus/differential/), unreduced;
+// both tests below use it.
+rtri_fuzz::tri_input<double> finding3_input() {
+  rtri_fuzz::tri_input<double> c{};
+  c.r.origin = {0x1p+1, 0x1p-12, 0x0.0007ff8p-1022};
+  c.r.dir = {0x0.0004014p-1022 /* 1.36e-312 */, 0x0.0f6cp-1022 /* 1.34e-309 */,
+             0x0.0004008p-1022 /* 1.36e-312 */};
+  c.r.tmin = 0x0p+0;
+  c.r.tmax = std::numeric_limits<double>::infinity();
+  c.v0 = {0x0.000401p-1022, 0x0.000401p-1022, 0x0.0004p-1022};
+  c.v1 = {0x1.5aa5f14c97ep+16 /* 88741.94 */, -0x1.d02b76c21d68bp-635, 0x0.0000fc4792ee3p-1022};
+  c.v2 = {0x1.8p+2, 0x0p+0, -0x1p+1};
+  return c;
+}
+
 TEST(FuzzFindingDifferential, AWatertightDoubleRayWithASubnormalDominantDirectionIsOutsideH2AndReportsFiniteValues) {
-  const rtri::ray<double> r{{0x1p+1, 0x1p-12, 0x0.0007ff8p-1022},
-                            {0x0.0004014p-1022 /* 1.36e-312 */, 0x0.0f6cp-1022 /* 1.34e-309 */,
-                             0x0.0004008p-1022 /* 1.36e-312 */}};
-  const rtri::vec3<double> v0{0x0.000401p-1022, 0x0.000401p-1022, 0x0.0004p-1022},
-      v1{0x1.5aa5f14c97ep+16 /* 88741.94 */, -0x1.d02b76c21d68bp-635, 0x0.0000fc4792ee3p-1022},
-      v2{0x1.8p+2, 0x0p+0, -0x1p+1};
+  const rtri_fuzz::tri_input<double> c = finding3_input();
   // Outside H2: the step-6 value q·det ≈ 1/D_z is not a finite double.
-  EXPECT_FALSE(std::isfinite(1.0 / r.dir.y)) << show_case(r, v0, v1, v2);
-  const rtri::hit<double> h = rtri::intersect<watertight>(r, v0, v1, v2);
+  EXPECT_FALSE(std::isfinite(1.0 / c.r.dir.y)) << show_case(c.r, c.v0, c.v1, c.v2);
+  const rtri::hit<double> h = rtri::intersect<watertight>(c.r, c.v0, c.v1, c.v2);
   if (h.hit) {
     EXPECT_TRUE(std::isfinite(h.t) && std::isfinite(h.u) && std::isfinite(h.v)) << show(h);
-    EXPECT_TRUE(h.t >= r.tmin && h.t <= r.tmax) << show(h);
+    EXPECT_TRUE(h.t >= c.r.tmin && h.t <= c.r.tmax) << show(h);
   }
 }
 
 // The input the fuzzer found, through every differential claim.
 TEST(FuzzFindingDifferential, TheFuzzersOriginalInputSatisfiesEveryDifferentialClaim) {
-  rtri_fuzz::tri_input<double> c{};
-  c.r.origin = {0x1p+1, 0x1p-12, 0x0.0007ff8p-1022};
-  c.r.dir = {0x0.0004014p-1022, 0x0.0f6cp-1022, 0x0.0004008p-1022};
-  c.r.tmin = 0x0p+0;
-  c.r.tmax = std::numeric_limits<double>::infinity();
-  c.v0 = {0x0.000401p-1022, 0x0.000401p-1022, 0x0.0004p-1022};
-  c.v1 = {0x1.5aa5f14c97ep+16, -0x1.d02b76c21d68bp-635, 0x0.0000fc4792ee3p-1022};
-  c.v2 = {0x1.8p+2, 0x0p+0, -0x1p+1};
+  const rtri_fuzz::tri_input<double> c = finding3_input();
   const rtri_fuzz::report rep = rtri_fuzz::check_differential(c);
   EXPECT_TRUE(rep.ok()) << rtri_fuzz::show_input(c) << rep.text();
 }
