@@ -23,13 +23,16 @@
 //                                   for the exact shear: U* = n_w/|D_z|, V* = n_u/|D_z|,
 //                                   W* = n_v/|D_z| (Lemma O), with n_w = det − n_u − n_v;
 //   Δt = 1.01·(6.1·ε·m + s·u_T·m) / ((s − 3ε)·|D_z|),   s = |det|/|D_z|,
-//   E  = watertight_t<T>·m_z/|D_z|·(1 + 2^-20), m_z = max |v_i − S| along the axis k_z.
+//   E  = watertight_t<T>·m_z/|D_z|·(1 + 2^-20), m_z = max |v_i − S| along the axis k_z;
+//   X  = 2λ_d/den_lo + λ_d + λ_d/|D_z| for double input (results in the subnormal range; 0 for
+//        float), den_lo = (s − 3ε)·|D_z|;  m_b = 2u_d·|b| + λ_d at each finite end b.
 // Where every |U*|, |V*|, |W*| > ε (and, for double input, hypothesis H2 holds for the computed
-// sheared coordinates and 2^-1010 ≤ |D_z| ≤ 2^1010, so that the step-6 value q·det ≈ 1/D_z
-// is normal), the triangle decision and culling are the exact ones; where moreover
-// tmin + Δt ≤ t* ≤ tmax − Δt the case must hit, and where t* < tmin − Δt − 2E or
-// t* > tmax + Δt + 2E it must miss. A watertight hit's t is within Δt + 2E (+ its rounding to T)
-// of the exact t where that is defined. Invariants (finite t in the interval, u, v ≥ 0, NaN is a
+// sheared coordinates, and 2^-1010 ≤ |D_z| ≤ 2^1010, den within [2^-1010, 2^1010] and
+// (s + 3ε)·m_z ≤ 2^1010, so that the step-6 values q·det ≈ 1/D_z, den and T_n neither overflow
+// nor underflow to zero), the triangle decision and culling are the exact ones; where moreover
+// tmin + Δt + X ≤ t* ≤ tmax − Δt − X the case must hit, and where t* < tmin − Δt − 2E − 2X − m_b
+// or t* > tmax + Δt + 2E + 2X + m_b it must miss. A watertight hit's t is within Δt + 2E + 2X
+// (+ its rounding to T) of the exact t where that is defined. Invariants (finite t in the interval, u, v ≥ 0, NaN is a
 // miss, ...) are the robustness target's. The checks are run-time loops over options.hpp's tables
 // (fast_sets, set_of): only the kernel calls are compiled per option set.
 #pragma once
@@ -249,6 +252,7 @@ struct watertight_band {
   bool decided = false;  ///< the triangle decision (and culling) is certified
   bool inside = false;   ///< ... and it is "inside the closed triangle, non-degenerate"
   rational t, dt, E;     ///< exact t, Δt, E (when inside)
+  rational X = 0;        ///< the subnormal-range term X (double input; 0 for float, Lemma R)
 };
 
 template <class T>
@@ -300,15 +304,28 @@ watertight_band<T> watertight_band_of(const tri_input<T>& c, const rtri_oracle::
     b.decided = false;
     return b;
   }
-  // den = det_wt·D_z must be a normal double, det_wt finite (double input; float: Lemma R).
+  // den = det_wt·D_z must be a normal double, det_wt finite (double input; float: Lemma R), and
+  // T_n = U·Z_A + V·Z_B + W·Z_C must not overflow: its edge functions have one sign, so its terms
+  // sum to at most (s + 3ε)·m_z (a missing condition found by review, 2026-12-15: T_n overflowed
+  // while det and den were normal, and the kernel missed; tests/fuzz_replay,
+  // FuzzBandWatertight.*; the property band's "(H2) step 6: T_n near overflow").
   const rational lo = (s - 3 * eps) * Dz, hi = (s + 3 * eps) * Dz;
-  if (lo < rtri_test::pow2(-1010) || hi > rtri_test::pow2(1010) || s + 3 * eps > rtri_test::pow2(1010)) {
+  if (lo < rtri_test::pow2(-1010) || hi > rtri_test::pow2(1010) || s + 3 * eps > rtri_test::pow2(1010) ||
+      (s + 3 * eps) * mz > rtri_test::pow2(1010)) {
     b.decided = false;
     return b;
   }
   b.t = rtri_oracle::quotient(d.d.nt, d.d.det);
   b.dt = rational(101, 100) * (rational(61, 10) * eps * m + s * u * m) / ((s - 3 * eps) * Dz);
   b.E = to_rational(rtri::bounds::watertight_t<T>) * mz * (1 + u) / Dz * (1 + rtri_test::pow2(-20));
+  // X: absolute errors of results in double's subnormal range (proofs/05 § 5.10): three roundings
+  // in T_n magnified by |q| ≤ 1.01/den, one in t, one in fl(c·m_z) times |q·det|. (H2) leaves
+  // them out; the band allows them, as the property suite's does (found by the same review: with
+  // every coordinate about 2^-400, T_n's products are below 2^-1074 and round to 0).
+  if constexpr (std::is_same_v<T, double>) {
+    const rational ld = rtri_test::denorm_min<double>();
+    b.X = 2 * ld / lo + ld + ld / Dz;
+  }
   return b;
 }
 
@@ -329,6 +346,8 @@ void check_watertight_vs_oracle(report& rep, const tri_input<T>& c, const rtri_o
   if (!any_hit && !disagree) return;  // nothing to bound, nothing to explain
   const watertight_band<T> b = watertight_band_of(c, d);
   if (!b.decided) return;
+  const rational u = rtri_test::unit_roundoff<T>(), lambda = rtri_test::denorm_min<T>();
+  const rational ud = rtri_test::unit_roundoff<double>(), ld = rtri_test::denorm_min<double>();
   const int sd = d.d.det.sign();
   for (int ci = 0; ci < 3; ++ci) {
     const auto cu = static_cast<rtri::cull>(ci);
@@ -343,16 +362,19 @@ void check_watertight_vs_oracle(report& rep, const tri_input<T>& c, const rtri_o
       }
       const bool lower = std::isfinite(c.r.tmin), upper = std::isfinite(c.r.tmax);
       const rational tmin = lower ? to_rational(c.r.tmin) : rational(0), tmax = upper ? to_rational(c.r.tmax) : rational(0);
-      const bool surely_in = c.r.tmin <= c.r.tmax && (!lower || b.t >= tmin + b.dt) && (!upper || b.t <= tmax - b.dt) &&
-                             abs(b.t) + b.dt + 2 * b.E < rtri_oracle::to_rational(std::numeric_limits<T>::max());
-      const bool surely_out = c.r.tmin > c.r.tmax || (lower && b.t < tmin - b.dt - 2 * b.E) ||
-                              (upper && b.t > tmax + b.dt + 2 * b.E);
+      // proofs/05 § 5.10: kept when t* ≥ tmin + Δt + X; dropped when t* < tmin − (Δt + 2E + 2X + m_b),
+      // m_b = 2u_d·|b| + λ_d (what the double fl(t + E) ≥ b allows below b); likewise at tmax.
+      const rational mb_lo = 2 * ud * abs(tmin) + ld, mb_hi = 2 * ud * abs(tmax) + ld;
+      const bool surely_in = c.r.tmin <= c.r.tmax && (!lower || b.t >= tmin + b.dt + b.X) &&
+                             (!upper || b.t <= tmax - b.dt - b.X) &&
+                             abs(b.t) + b.dt + 2 * b.E + 2 * b.X < rtri_oracle::to_rational(std::numeric_limits<T>::max());
+      const bool surely_out = c.r.tmin > c.r.tmax || (lower && b.t < tmin - b.dt - 2 * b.E - 2 * b.X - mb_lo) ||
+                              (upper && b.t > tmax + b.dt + 2 * b.E + 2 * b.X + mb_hi);
       if (surely_in) rep.expect(h->hit, n + ": outside the band, a ray through the triangle with t in the interval hits");
       if (surely_out) rep.expect(!h->hit, n + ": outside the band, a t outside the interval misses");
       if (h->hit) {
         const rational err = abs(to_rational(h->t) - b.t);
-        const rational bound = b.dt + 2 * b.E + rtri_test::unit_roundoff<T>() * (abs(b.t) + b.dt + 2 * b.E) +
-                               rtri_test::denorm_min<T>();
+        const rational bound = b.dt + 2 * b.E + 2 * b.X + u * (abs(b.t) + b.dt + 2 * b.E + 2 * b.X) + lambda;
         rep.expect(err <= bound, n + ": t within the band's bound of the exact t (exact " + show_rational<T>(b.t) +
                                      ", error " + show_rational<T>(err) + ", bound " + show_rational<T>(bound) + ")");
       }

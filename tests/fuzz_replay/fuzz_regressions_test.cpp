@@ -105,4 +105,62 @@ TEST(FuzzFindingDifferential, TheFuzzersOriginalInputSatisfiesEveryDifferentialC
   EXPECT_TRUE(rep.ok()) << rtri_fuzz::show_input(c) << rep.text();
 }
 
+// ---- Two more gaps of the differential target's watertight band (review, 2026-12-15) ------------
+// Not found by the fuzzer: a review of the band against proofs/05's (H2) and the property suite's
+// band (tests/property/watertight_band.hpp) after finding 3. Both are wrong checks, not header
+// bugs: the inputs are outside (H2) (a step-6 rounding overflows or underflows), where the header
+// claims only finite outputs. (1) T_n = U·Z_A + V·Z_B + W·Z_C overflowed while det and den were
+// normal, so t = inf and the kernel missed, where the band required a hit; the band now requires
+// (s + 3ε)·m_z ≤ 2^1010. (2) With every coordinate about 2^-400, T_n's products are below 2^-1074
+// and round to 0: the kernel's t is 0 (or, with tmin > 0, a miss) where the exact t is 2^-400, far
+// outside the band's Δt + 2E; the band now adds the subnormal term X of proofs/05 § 5.10, as the
+// property band does. Each check below failed before the band's fix.
+
+// Origin 0, the triangle (−a, −a, z0), (a, −a, z1), (0, a, z2) around the z axis, direction
+// (0, 0, dz), interval [tmin, tmax].
+rtri_fuzz::tri_input<double> centred_triangle(double a, double z0, double z1, double z2, double dz,
+                                              double tmin, double tmax) {
+  rtri_fuzz::tri_input<double> c{};
+  c.r.origin = {0x0p+0, 0x0p+0, 0x0p+0};
+  c.r.dir = {0x0p+0, 0x0p+0, dz};
+  c.r.tmin = tmin;
+  c.r.tmax = tmax;
+  c.v0 = {-a, -a, z0};
+  c.v1 = {a, -a, z1};
+  c.v2 = {0x0p+0, a, z2};
+  return c;
+}
+
+void expect_every_differential_claim(const rtri_fuzz::tri_input<double>& c) {
+  const rtri_fuzz::report rep = rtri_fuzz::check_differential(c);
+  EXPECT_TRUE(rep.ok()) << rtri_fuzz::show_input(c) << rep.text();
+}
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+// Exact t = 2^23 inside [2^22, 2^24]; det = 2^686 and den = 2^1006 are normal, fl(U·Z_A) = +inf.
+TEST(FuzzBandWatertight, TnOverflowingWhileDetAndDenAreNormalIsOutsideTheBand) {
+  expect_every_differential_claim(centred_triangle(0x1p342, 0x1p343, 0x1p343, 0x1p343, 0x1p320, 0x1p22, 0x1p24));
+}
+
+// One term of T_n overflows although the exact T_n is 0 (exact t = 0 inside [−1, 1]).
+TEST(FuzzBandWatertight, ATermOfTnOverflowingWhileTnIsZeroIsOutsideTheBand) {
+  expect_every_differential_claim(centred_triangle(0x1p342, 0x1p345, -0x1p345, 0x0p+0, 0x1p320, -0x1p+0, 0x1p+0));
+}
+
+// Exact t = 2^30 with an unbounded interval: T_n ≈ 2^1031 overflows.
+TEST(FuzzBandWatertight, TnOverflowingWithAnUnboundedIntervalIsOutsideTheBand) {
+  expect_every_differential_claim(centred_triangle(0x1p500, 0x1p30, 0x1p30, 0x1p30, 0x1p+0, -inf, inf));
+}
+
+// Exact t = 2^-400: T_n's products (about 2^-1200) round to 0, the kernel's t is 0.
+TEST(FuzzBandWatertight, TnUnderflowingToZeroIsWithinTheSubnormalTerm) {
+  expect_every_differential_claim(centred_triangle(0x1p-400, 0x1p-400, 0x1p-400, 0x1p-400, 0x1p+0, 0x0p+0, inf));
+}
+
+// The same with tmin = 2^-401 below the exact t: the kernel misses (t + E ≈ 2^-446 < tmin).
+TEST(FuzzBandWatertight, TnUnderflowingToZeroNearTminIsWithinTheSubnormalTerm) {
+  expect_every_differential_claim(centred_triangle(0x1p-400, 0x1p-400, 0x1p-400, 0x1p-400, 0x1p+0, 0x1p-401, inf));
+}
+
 }  // namespace
