@@ -233,11 +233,16 @@ sheared<T> shear_of(const tri_input<T>& c) {
   return s;
 }
 
-/// (H2) of proofs/05-watertight.md for double input: every non-zero computed sheared coordinate
-/// within [2^-430, 2^511]. Float input needs no hypothesis.
+/// The kernel's hypothesis on the sheared coordinates (proofs/05-watertight.md): for float input
+/// that they are finite (Lemma R; a translation v − S or a shear that overflows float makes one
+/// infinite or NaN, and the kernel misses: found by a hunt for counterexamples, 2026-12-15,
+/// tests/fuzz_replay FuzzBandWatertight.*); for double input (H2): every non-zero computed sheared
+/// coordinate within [2^-430, 2^511], which also excludes ±inf and NaN.
 template <class T>
 bool watertight_hypothesis(const sheared<T>& s) {
   if constexpr (std::is_same_v<T, float>) {
+    for (int i = 0; i < 3; ++i)
+      if (!std::isfinite(s.X[i]) || !std::isfinite(s.Y[i])) return false;
     return true;
   } else {
     for (int i = 0; i < 3; ++i)

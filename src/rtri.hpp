@@ -126,7 +126,9 @@
 //    gets opposite signs in its two triangles whatever the compiler contracts or reorders:
 //      float input:  a·b − c·d is evaluated in double, where both products of floats are exact:
 //                    one rounding of the exact value, the same bits with or without FMA
-//                    contraction, bitwise antisymmetric. No hypothesis.
+//                    contraction, bitwise antisymmetric. No hypothesis but finite translated
+//                    and sheared coordinates: a difference v − S or a shear that overflows
+//                    float (coordinates near ±2^127) makes the test a miss.
 //      double input: Kahan's 2×2 determinant with explicit std::fma, relative error ≤ 2u
 //                    (Jeannerod, Louvet, Muller 2013), hence the exact sign. Hypothesis: every
 //                    non-zero sheared coordinate lies in [2^-430, 2^511] in magnitude (nothing

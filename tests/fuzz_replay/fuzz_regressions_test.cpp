@@ -23,6 +23,9 @@ using rtri_test::show_case;
 struct watertight : rtri::defaults {
   static constexpr rtri::mode mode = rtri::mode::watertight;
 };
+struct exact : rtri::defaults {
+  static constexpr rtri::mode mode = rtri::mode::exact;
+};
 
 // ---- Finding 1 (robustness target, 2026-12-13, about 30 s into the first campaign) -------------
 // mode::watertight, double input outside hypothesis H2 of proofs/05-watertight.md: the triangle's
@@ -161,6 +164,27 @@ TEST(FuzzBandWatertight, TnUnderflowingToZeroIsWithinTheSubnormalTerm) {
 // The same with tmin = 2^-401 below the exact t: the kernel misses (t + E ≈ 2^-446 < tmin).
 TEST(FuzzBandWatertight, TnUnderflowingToZeroNearTminIsWithinTheSubnormalTerm) {
   expect_every_differential_claim(centred_triangle(0x1p-400, 0x1p-400, 0x1p-400, 0x1p-400, 0x1p+0, 0x1p-401, inf));
+}
+
+// Found by a hunt for counterexamples among 13 million extreme inputs (2026-12-15; exact mode had
+// none): float input whose translation v − S overflows float (2^127 − (−2^127)), so a sheared
+// coordinate is infinite and the kernel misses, where the band required the oracle's hit
+// (t = 2^28). The band's float hypothesis now requires finite sheared coordinates (Lemma R's
+// premise). This check failed before that.
+TEST(FuzzBandWatertight, AFloatTranslationThatOverflowsIsOutsideTheBand) {
+  rtri_fuzz::tri_input<float> c{};
+  c.r.origin = {-0x1p127f, 0x0p+0f, 0x0p+0f};
+  c.r.dir = {0x1p100f, 0x0p+0f, 0x0p+0f};
+  c.r.tmin = 0x0p+0f;
+  c.r.tmax = std::numeric_limits<float>::infinity();
+  c.v0 = {0x1p127f, -0x1p126f, -0x1p126f};
+  c.v1 = {0x1p127f, 0x1p127f, -0x1p126f};
+  c.v2 = {0x1p127f, -0x1p126f, 0x1p127f};
+  const rtri_fuzz::report rep = rtri_fuzz::check_differential(c);
+  EXPECT_TRUE(rep.ok()) << rtri_fuzz::show_input(c) << rep.text();
+  // Exact mode, which needs no hypothesis, hits at the oracle's t.
+  const rtri::hit<float> h = rtri::intersect<exact>(c.r, c.v0, c.v1, c.v2);
+  EXPECT_TRUE(h.hit && h.t == 0x1p28f) << show(h);
 }
 
 }  // namespace
