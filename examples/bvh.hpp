@@ -127,6 +127,16 @@ class bvh {
 
   std::size_t node_count() const { return nodes_.size(); }
 
+  /// Calls visit(slot) for every triangle slot in a leaf whose box the ray may meet, in traversal
+  /// order, and stops when visit returns true; face_of(slot) is the slot's face. The boxes are
+  /// tested against r as it is at each test, so a visitor may shrink the tmax of the r it was
+  /// given (closest does). bench/scene_bench.cpp records and times the tests this makes.
+  template <class F>
+  void visit(const rtri::ray<float>& r, F&& f) const {
+    traverse(r, f);
+  }
+  int face_of(int slot) const { return order_[slot]; }
+
  private:
   struct node {
     box b;
