@@ -13,11 +13,17 @@
 //                           float on the same list: the per-test comparison of kernels_bench,
 //                           but with a renderer's sequence of outcomes.
 //   render/<kernel>         whole closest-hit traversals, ns per ray: the kernel's share of a
-//                           trace together with the box tests around it. fast_precomputed is fast
-//                           mode on rtri::precompute'd triangles, as the example renderer runs it.
-// Kernels: rtri's fast, exact and watertight modes with default options (the vertex form) and the
-// branch-free Möller–Trumbore reference (bench/mt_branchfree.hpp). A table at the end gives the
-// medians (with --benchmark_repetitions) or the single runs, and the ratios.
+//                           trace together with the box tests around it, the nearest hit's t, u, v
+//                           kept. fast_precomputed is fast mode on rtri::precompute'd triangles
+//                           through bvh::closest, as the example renderer runs it.
+//   shadow_trace/<kernel>/<order>, shadow_render/<kernel>   the same for shadow rays: one from
+//                           each primary hit towards the renderer's point light (3, −4, 9), its
+//                           own face left out, t in [1e-3, 1] (the light at 1), any hit (the
+//                           traversal stops at the first); kernels without barycentrics.
+// Kernels: rtri's fast, exact and watertight modes with default options (the vertex form), for
+// shadow rays with barycentrics = false, and the branch-free Möller–Trumbore reference
+// (bench/mt_branchfree.hpp). A table at the end gives the medians (with
+// --benchmark_repetitions) or the single runs, and the ratios to fast mode of the same kind.
 //   bench/scene_bench [--size W] [google-benchmark flags]      (W = 64 by default)
 #include <benchmark/benchmark.h>
 
@@ -47,6 +53,16 @@ struct watertight : rtri::defaults {
   static constexpr rtri::mode mode = rtri::mode::watertight;
 };
 struct mt_branchfree : rtri::defaults {};  // a tag: call() runs the reference for it
+// Shadow rays need the decision only.
+struct fast_shadow : rtri::defaults {
+  static constexpr bool barycentrics = false;
+};
+struct exact_shadow : exact {
+  static constexpr bool barycentrics = false;
+};
+struct watertight_shadow : watertight {
+  static constexpr bool barycentrics = false;
+};
 
 template <class O>
 inline rtri::hit<float> call(const rtri::ray<float>& r, const vec& a, const vec& b, const vec& c) {
@@ -108,36 +124,74 @@ std::vector<rtri::ray<float>> primary_rays(int w) {
 struct test_case {
   int ray, face;
   float tmax;
+  bool hit;  ///< exact mode's decision when recorded
 };
+
+// The renderer's point light.
+constexpr double light[3] = {3, -4, 9};
 
 struct world {
   mesh m;
   rtri_example::bvh tree;
-  std::vector<rtri::ray<float>> rays;
-  std::vector<test_case> trace, shuffled;
-  std::vector<rtri::triangle<float>> pre;  // per face
-  long trace_hits = 0, rays_hit = 0;
-  explicit world(int w) : m(scene_mesh()), tree(m), rays(primary_rays(w)) {
-    for (const auto& f : m.faces) pre.push_back(rtri::precompute(m.vertices[f[0]], m.vertices[f[1]], m.vertices[f[2]]));
-    for (std::size_t i = 0; i < rays.size(); ++i) {
+  std::vector<rtri::ray<float>> rays;  ///< the primary rays, then the shadow rays
+  std::size_t primaries = 0;
+  std::vector<int> shadow_skip;        ///< per shadow ray: the face it leaves
+  std::vector<test_case> trace, shuffled, shadow_trace, shadow_shuffled;
+  long trace_hits = 0, rays_hit = 0, shadow_hits = 0, shadow_blocked = 0;
+  explicit world(int w) : m(scene_mesh()), tree(m), rays(primary_rays(w)), primaries(rays.size()) {
+    std::vector<rtri::ray<float>> shadows;
+    for (std::size_t i = 0; i < primaries; ++i) {
       rtri::ray<float> r = rays[i];
-      bool any = false;
+      int best = -1;
+      float best_t = 0;
       tree.visit(r, [&](int slot) {
         const int face = tree.face_of(slot);
         const auto& f = m.faces[face];
-        trace.push_back({static_cast<int>(i), face, r.tmax});
         const rtri::hit<float> h = rtri::intersect<exact>(r, m.vertices[f[0]], m.vertices[f[1]], m.vertices[f[2]]);
+        trace.push_back({static_cast<int>(i), face, r.tmax, h.hit});
         if (h.hit) {
           r.tmax = h.t;
           ++trace_hits;
-          any = true;
+          best = face;
+          best_t = h.t;
         }
         return false;
       });
-      rays_hit += any;
+      rays_hit += best >= 0;
+      if (best < 0) continue;
+      // A shadow ray from the hit point towards the light: direction light − p, so the light is
+      // at t = 1; it leaves its own face out (the renderer's `any(r, skip)`) and starts at 1e-3.
+      const rtri::ray<float>& p = rays[i];
+      const double q[3] = {double(p.origin.x) + double(best_t) * double(p.dir.x),
+                           double(p.origin.y) + double(best_t) * double(p.dir.y),
+                           double(p.origin.z) + double(best_t) * double(p.dir.z)};
+      shadows.push_back({{float(q[0]), float(q[1]), float(q[2])},
+                         {float(light[0] - q[0]), float(light[1] - q[1]), float(light[2] - q[2])},
+                         1e-3f,
+                         1.0f});
+      shadow_skip.push_back(best);
+    }
+    // Any-hit traversals of the shadow rays, recorded under exact mode up to the first hit.
+    for (std::size_t j = 0; j < shadows.size(); ++j) {
+      const int index = static_cast<int>(rays.size());
+      rays.push_back(shadows[j]);
+      bool blocked = false;
+      tree.visit(shadows[j], [&](int slot) {
+        const int face = tree.face_of(slot);
+        if (face == shadow_skip[j]) return false;
+        const auto& f = m.faces[face];
+        const bool h = rtri::intersect<exact_shadow>(shadows[j], m.vertices[f[0]], m.vertices[f[1]], m.vertices[f[2]]).hit;
+        shadow_trace.push_back({index, face, shadows[j].tmax, h});
+        shadow_hits += h;
+        blocked = h;
+        return h;
+      });
+      shadow_blocked += blocked;
     }
     shuffled = trace;
     std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937_64(20261215));
+    shadow_shuffled = shadow_trace;
+    std::shuffle(shadow_shuffled.begin(), shadow_shuffled.end(), std::mt19937_64(20261216));
   }
 };
 
@@ -148,9 +202,10 @@ const world& the_world() {
 }
 
 template <class O>
-void run_trace(benchmark::State& state, bool in_order) {
+void run_trace(benchmark::State& state, bool shadow, bool in_order) {
   const world& w = the_world();
-  const std::vector<test_case>& cs = in_order ? w.trace : w.shuffled;
+  const std::vector<test_case>& cs =
+      shadow ? (in_order ? w.shadow_trace : w.shadow_shuffled) : (in_order ? w.trace : w.shuffled);
   long hits = 0;
   for (auto _ : state) {
     for (const test_case& c : cs) {
@@ -166,34 +221,63 @@ void run_trace(benchmark::State& state, bool in_order) {
   state.counters["hit_rate"] = double(hits) / (double(cs.size()) * double(state.iterations()));
 }
 
+// Whole closest-hit traversals. The nearest hit's face, t, u and v are kept (a renderer shades
+// with them), so no kernel can drop the work of its outputs. Pre: fast mode on precomputed
+// triangles through bvh::closest, exactly as the example renderer runs it (triangles stored in
+// traversal order).
 template <class O, bool Pre>
 void run_render(benchmark::State& state) {
   const world& w = the_world();
   long hits = 0;
   for (auto _ : state) {
-    for (rtri::ray<float> r : w.rays) {
-      int best = -1;
-      w.tree.visit(r, [&](int slot) {
-        const int face = w.tree.face_of(slot);
-        const auto& f = w.m.faces[face];
-        rtri::hit<float> h;
-        if constexpr (Pre) {
-          h = rtri::intersect<O>(r, w.pre[face]);
-        } else {
-          h = call<O>(r, w.m.vertices[f[0]], w.m.vertices[f[1]], w.m.vertices[f[2]]);
-        }
-        if (h.hit) {
-          r.tmax = h.t;
-          best = face;
-        }
-        return false;
-      });
+    for (std::size_t i = 0; i < w.primaries; ++i) {
+      rtri::ray<float> r = w.rays[i];
+      rtri_example::trace_hit best;
+      if constexpr (Pre) {
+        best = w.tree.closest<O>(r);
+      } else {
+        w.tree.visit(r, [&](int slot) {
+          const int face = w.tree.face_of(slot);
+          const auto& f = w.m.faces[face];
+          const rtri::hit<float> h = call<O>(r, w.m.vertices[f[0]], w.m.vertices[f[1]], w.m.vertices[f[2]]);
+          if (h.hit) {
+            r.tmax = h.t;
+            best = {face, h};
+          }
+          return false;
+        });
+      }
       benchmark::DoNotOptimize(best);
-      hits += best >= 0;
+      hits += best.face >= 0;
     }
   }
-  state.counters["tests_per_pass"] = double(w.rays.size());  // per ray, for the table
-  state.counters["hit_rate"] = double(hits) / (double(w.rays.size()) * double(state.iterations()));
+  state.counters["tests_per_pass"] = double(w.primaries);  // per ray, for the table
+  state.counters["hit_rate"] = double(hits) / (double(w.primaries) * double(state.iterations()));
+}
+
+// Whole any-hit traversals of the shadow rays, stopping at the first hit.
+template <class O>
+void run_render_shadow(benchmark::State& state) {
+  const world& w = the_world();
+  const std::size_t n = w.rays.size() - w.primaries;
+  long blocked = 0;
+  for (auto _ : state) {
+    for (std::size_t j = 0; j < n; ++j) {
+      const rtri::ray<float>& r = w.rays[w.primaries + j];
+      bool found = false;
+      w.tree.visit(r, [&](int slot) {
+        const int face = w.tree.face_of(slot);
+        if (face == w.shadow_skip[j]) return false;
+        const auto& f = w.m.faces[face];
+        found = call<O>(r, w.m.vertices[f[0]], w.m.vertices[f[1]], w.m.vertices[f[2]]).hit;
+        return found;
+      });
+      benchmark::DoNotOptimize(found);
+      blocked += found;
+    }
+  }
+  state.counters["tests_per_pass"] = double(n);  // per ray, for the table
+  state.counters["hit_rate"] = double(blocked) / (double(n) * double(state.iterations()));
 }
 
 struct row {
@@ -221,9 +305,14 @@ void print_table() {
   const world& w = the_world();
   std::printf("\nscene: %zu triangles, %zu BVH nodes; %zu primary rays, %.1f %% of them hit; %zu tests "
               "(%.1f per ray), %.1f %% of them hits (exact mode)\n",
-              w.m.faces.size(), w.tree.node_count(), w.rays.size(), 100.0 * double(w.rays_hit) / double(w.rays.size()),
-              w.trace.size(), double(w.trace.size()) / double(w.rays.size()),
+              w.m.faces.size(), w.tree.node_count(), w.primaries, 100.0 * double(w.rays_hit) / double(w.primaries),
+              w.trace.size(), double(w.trace.size()) / double(w.primaries),
               100.0 * double(w.trace_hits) / double(w.trace.size()));
+  const std::size_t ns = w.rays.size() - w.primaries;
+  std::printf("shadow rays: %zu (one per primary hit), %.1f %% of them blocked; %zu tests (%.1f per ray), "
+              "%.1f %% of them hits\n",
+              ns, 100.0 * double(w.shadow_blocked) / double(ns), w.shadow_trace.size(),
+              double(w.shadow_trace.size()) / double(ns), 100.0 * double(w.shadow_hits) / double(w.shadow_trace.size()));
   std::printf("\n| benchmark | ns per test (trace) or per ray (render) | ratio to fast there | hit rate |\n|---|---:|---:|---:|\n");
   for (const auto& [name, r] : g_rows) {
     const std::size_t a = name.find('/'), b = name.find('/', a + 1);
@@ -252,11 +341,23 @@ int main(int argc, char** argv) {
   int n = static_cast<int>(args.size());
   for (const bool in_order : {true, false}) {
     const std::string o = in_order ? "/traversal" : "/shuffled";
-    benchmark::RegisterBenchmark(("trace/fast" + o).c_str(), [=](benchmark::State& s) { run_trace<rtri::defaults>(s, in_order); });
-    benchmark::RegisterBenchmark(("trace/exact" + o).c_str(), [=](benchmark::State& s) { run_trace<exact>(s, in_order); });
-    benchmark::RegisterBenchmark(("trace/watertight" + o).c_str(), [=](benchmark::State& s) { run_trace<watertight>(s, in_order); });
-    benchmark::RegisterBenchmark(("trace/mt_branchfree" + o).c_str(), [=](benchmark::State& s) { run_trace<mt_branchfree>(s, in_order); });
+    auto add = [&](const std::string& name, void (*fn)(benchmark::State&, bool, bool), bool shadow) {
+      benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& s) { fn(s, shadow, in_order); });
+    };
+    add("trace/fast" + o, run_trace<rtri::defaults>, false);
+    add("trace/exact" + o, run_trace<exact>, false);
+    add("trace/watertight" + o, run_trace<watertight>, false);
+    add("trace/mt_branchfree" + o, run_trace<mt_branchfree>, false);
+    // Shadow rays: the kernels without barycentrics (fast_shadow, exact_shadow, ...), named as above.
+    add("shadow_trace/fast" + o, run_trace<fast_shadow>, true);
+    add("shadow_trace/exact" + o, run_trace<exact_shadow>, true);
+    add("shadow_trace/watertight" + o, run_trace<watertight_shadow>, true);
+    add("shadow_trace/mt_branchfree" + o, run_trace<mt_branchfree>, true);
   }
+  benchmark::RegisterBenchmark("shadow_render/fast", run_render_shadow<fast_shadow>);
+  benchmark::RegisterBenchmark("shadow_render/exact", run_render_shadow<exact_shadow>);
+  benchmark::RegisterBenchmark("shadow_render/watertight", run_render_shadow<watertight_shadow>);
+  benchmark::RegisterBenchmark("shadow_render/mt_branchfree", run_render_shadow<mt_branchfree>);
   benchmark::RegisterBenchmark("render/fast", run_render<rtri::defaults, false>);
   benchmark::RegisterBenchmark("render/fast_precomputed", run_render<rtri::defaults, true>);
   benchmark::RegisterBenchmark("render/exact", run_render<exact, false>);
@@ -268,11 +369,20 @@ int main(int argc, char** argv) {
   table_reporter rep;
   benchmark::RunSpecifiedBenchmarks(&rep);
   print_table();
-  // The trace holds what it claims: exact mode, which recorded it, hits exactly those tests.
-  const auto e = g_rows.find("trace/exact/traversal");
+  // The trace holds what it claims: replayed through the indices, exact mode (which recorded it)
+  // decides every test as it did during the traversal.
   const world& w = the_world();
-  if (e != g_rows.end() && std::abs(e->second.hit_rate - double(w.trace_hits) / double(w.trace.size())) > 1e-12) {
-    std::fprintf(stderr, "scene_bench: exact mode's hit rate on the trace differs from the recording\n");
+  long differ = 0;
+  for (const auto* cs : {&w.trace, &w.shadow_trace}) {
+    for (const test_case& c : *cs) {
+      rtri::ray<float> r = w.rays[c.ray];
+      r.tmax = c.tmax;
+      const auto& f = w.m.faces[c.face];
+      differ += rtri::intersect<exact>(r, w.m.vertices[f[0]], w.m.vertices[f[1]], w.m.vertices[f[2]]).hit != c.hit;
+    }
+  }
+  if (differ != 0) {
+    std::fprintf(stderr, "scene_bench: %ld replayed tests differ from the recording\n", differ);
     return 1;
   }
   return 0;

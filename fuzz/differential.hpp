@@ -28,8 +28,8 @@
 //        float), den_lo = (s − 3ε)·|D_z|;  m_b = 2u_d·|b| + λ_d at each finite end b.
 // Where every |U*|, |V*|, |W*| > ε (and, for double input, hypothesis H2 holds for the computed
 // sheared coordinates, and 2^-1010 ≤ |D_z| ≤ 2^1010, den within [2^-1010, 2^1010] and
-// (s + 3ε)·m_z ≤ 2^1010, so that the step-6 values q·det ≈ 1/D_z, den and T_n neither overflow
-// nor underflow to zero), the triangle decision and culling are the exact ones; where moreover
+// (s + 3ε)·m_z ≤ 2^1010, so that den and q·det ≈ 1/D_z stay normal and T_n does not overflow;
+// its underflow is covered by X), the triangle decision and culling are the exact ones; where moreover
 // tmin + Δt + X ≤ t* ≤ tmax − Δt − X the case must hit, and where t* < tmin − Δt − 2E − 2X − m_b
 // or t* > tmax + Δt + 2E + 2X + m_b it must miss. A watertight hit's t is within Δt + 2E + 2X
 // (+ its rounding to T) of the exact t where that is defined. Invariants (finite t in the interval, u, v ≥ 0, NaN is a

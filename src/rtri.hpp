@@ -141,9 +141,10 @@
 //  * t is decided conservatively: a hit is kept when the exact t of the sheared triangle may
 //    lie in [tmin, tmax] (error bound rtri::bounds::watertight_t), and t is reported clamped to
 //    [tmin, tmax], always finite. Double input: the bound needs, beyond the hypothesis above,
-//    that no rounding of t's computation (T_n, det·D[kz], its reciprocal, t) overflows or
-//    underflows (proofs/05-watertight.md (H2)); outside it t may be far off or the triangle
-//    missed (e.g. coordinates near 2^-400, whose T_n rounds to 0), never a non-finite output. u, v as in fast mode (weights of v1, v2); det > 0 is
+//    that no rounding of t's computation (T_n, den = det·D[kz], 1/den, t, the bound's q·det
+//    and c·max|Z|, t ± E) overflows or underflows (proofs/05-watertight.md (H2)); outside it t
+//    may be far off or the triangle missed (e.g. coordinates near 2^-400, whose T_n rounds to
+//    0), never a non-finite output. u, v as in fast mode (weights of v1, v2); det > 0 is
 //    front-facing as in fast mode, so culling agrees. A zero t, u or v is reported as +0
 //    (not under -fno-signed-zeros, which lets the compiler drop the x + 0 that does it).
 //  * Options: epsilon and absolute_epsilon are ignored (the det test is det ≠ 0 exactly; a

@@ -139,31 +139,55 @@ void expect_every_differential_claim(const rtri_fuzz::tri_input<double>& c) {
   EXPECT_TRUE(rep.ok()) << rtri_fuzz::show_input(c) << rep.text();
 }
 
+template <class T>
+rtri_fuzz::watertight_band<T> band_of(const rtri_fuzz::tri_input<T>& c) {
+  return rtri_fuzz::watertight_band_of(c, rtri_oracle::decide(c.r, c.v0, c.v1, c.v2));
+}
+
+// What pins each case below to its claim: the kernel does what the comment says (so the case
+// still reaches the gap), the oracle hits, and the band excuses it for the stated reason.
+void expect_tn_overflow_case(const rtri_fuzz::tri_input<double>& c) {
+  EXPECT_EQ(rtri_oracle::decide(c.r, c.v0, c.v1, c.v2).v, rtri_oracle::verdict::hit);
+  EXPECT_FALSE(rtri::intersect<watertight>(c.r, c.v0, c.v1, c.v2).hit);
+  EXPECT_FALSE(band_of(c).decided) << "the band must leave T_n's overflow undecided";
+  expect_every_differential_claim(c);
+}
+
 constexpr double inf = std::numeric_limits<double>::infinity();
 
 // Exact t = 2^23 inside [2^22, 2^24]; det = 2^686 and den = 2^1006 are normal, fl(U·Z_A) = +inf.
 TEST(FuzzBandWatertight, TnOverflowingWhileDetAndDenAreNormalIsOutsideTheBand) {
-  expect_every_differential_claim(centred_triangle(0x1p342, 0x1p343, 0x1p343, 0x1p343, 0x1p320, 0x1p22, 0x1p24));
+  expect_tn_overflow_case(centred_triangle(0x1p342, 0x1p343, 0x1p343, 0x1p343, 0x1p320, 0x1p22, 0x1p24));
 }
 
 // One term of T_n overflows although the exact T_n is 0 (exact t = 0 inside [−1, 1]).
 TEST(FuzzBandWatertight, ATermOfTnOverflowingWhileTnIsZeroIsOutsideTheBand) {
-  expect_every_differential_claim(centred_triangle(0x1p342, 0x1p345, -0x1p345, 0x0p+0, 0x1p320, -0x1p+0, 0x1p+0));
+  expect_tn_overflow_case(centred_triangle(0x1p342, 0x1p345, -0x1p345, 0x0p+0, 0x1p320, -0x1p+0, 0x1p+0));
 }
 
-// Exact t = 2^30 with an unbounded interval: T_n ≈ 2^1031 overflows.
+// Exact t = 2^30 with an unbounded interval: T_n ≈ det·2^30 = 2^1032 overflows.
 TEST(FuzzBandWatertight, TnOverflowingWithAnUnboundedIntervalIsOutsideTheBand) {
-  expect_every_differential_claim(centred_triangle(0x1p500, 0x1p30, 0x1p30, 0x1p30, 0x1p+0, -inf, inf));
+  expect_tn_overflow_case(centred_triangle(0x1p500, 0x1p30, 0x1p30, 0x1p30, 0x1p+0, -inf, inf));
 }
 
 // Exact t = 2^-400: T_n's products (about 2^-1200) round to 0, the kernel's t is 0.
 TEST(FuzzBandWatertight, TnUnderflowingToZeroIsWithinTheSubnormalTerm) {
-  expect_every_differential_claim(centred_triangle(0x1p-400, 0x1p-400, 0x1p-400, 0x1p-400, 0x1p+0, 0x0p+0, inf));
+  const auto c = centred_triangle(0x1p-400, 0x1p-400, 0x1p-400, 0x1p-400, 0x1p+0, 0x0p+0, inf);
+  const rtri::hit<double> h = rtri::intersect<watertight>(c.r, c.v0, c.v1, c.v2);
+  EXPECT_TRUE(h.hit && h.t == 0) << show(h);
+  const auto b = band_of(c);
+  EXPECT_TRUE(b.decided && b.inside && b.X > 0) << "the band decides it, with its subnormal term";
+  expect_every_differential_claim(c);
 }
 
-// The same with tmin = 2^-401 below the exact t: the kernel misses (t + E ≈ 2^-446 < tmin).
+// The same with tmin = 2^-401 below the exact t: the kernel misses (t + E ≈ 2^-449 < tmin).
 TEST(FuzzBandWatertight, TnUnderflowingToZeroNearTminIsWithinTheSubnormalTerm) {
-  expect_every_differential_claim(centred_triangle(0x1p-400, 0x1p-400, 0x1p-400, 0x1p-400, 0x1p+0, 0x1p-401, inf));
+  const auto c = centred_triangle(0x1p-400, 0x1p-400, 0x1p-400, 0x1p-400, 0x1p+0, 0x1p-401, inf);
+  EXPECT_EQ(rtri_oracle::decide(c.r, c.v0, c.v1, c.v2).v, rtri_oracle::verdict::hit);
+  EXPECT_FALSE(rtri::intersect<watertight>(c.r, c.v0, c.v1, c.v2).hit);
+  const auto b = band_of(c);
+  EXPECT_TRUE(b.decided && b.inside && b.X > 0) << "the band decides it, with its subnormal term";
+  expect_every_differential_claim(c);
 }
 
 // Found by a hunt for counterexamples among 13 million extreme inputs (2026-12-15; exact mode had
@@ -180,6 +204,8 @@ TEST(FuzzBandWatertight, AFloatTranslationThatOverflowsIsOutsideTheBand) {
   c.v0 = {0x1p127f, -0x1p126f, -0x1p126f};
   c.v1 = {0x1p127f, 0x1p127f, -0x1p126f};
   c.v2 = {0x1p127f, -0x1p126f, 0x1p127f};
+  EXPECT_FALSE(rtri::intersect<watertight>(c.r, c.v0, c.v1, c.v2).hit);
+  EXPECT_FALSE(band_of(c).decided) << "an overflowing translation is outside the band";
   const rtri_fuzz::report rep = rtri_fuzz::check_differential(c);
   EXPECT_TRUE(rep.ok()) << rtri_fuzz::show_input(c) << rep.text();
   // Exact mode, which needs no hypothesis, hits at the oracle's t.
