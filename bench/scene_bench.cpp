@@ -137,7 +137,7 @@ struct world {
   std::size_t primaries = 0;
   std::vector<int> shadow_skip;        ///< per shadow ray: the face it leaves
   std::vector<test_case> trace, shuffled, shadow_trace, shadow_shuffled;
-  long trace_hits = 0, rays_hit = 0, shadow_hits = 0, shadow_blocked = 0;
+  long rays_hit = 0, shadow_blocked = 0;
   explicit world(int w) : m(scene_mesh()), tree(m), rays(primary_rays(w)), primaries(rays.size()) {
     std::vector<rtri::ray<float>> shadows;
     for (std::size_t i = 0; i < primaries; ++i) {
@@ -151,7 +151,6 @@ struct world {
         trace.push_back({static_cast<int>(i), face, r.tmax, h.hit});
         if (h.hit) {
           r.tmax = h.t;
-          ++trace_hits;
           best = face;
           best_t = h.t;
         }
@@ -182,7 +181,6 @@ struct world {
         const auto& f = m.faces[face];
         const bool h = rtri::intersect<exact_shadow>(shadows[j], m.vertices[f[0]], m.vertices[f[1]], m.vertices[f[2]]).hit;
         shadow_trace.push_back({index, face, shadows[j].tmax, h});
-        shadow_hits += h;
         blocked = h;
         return h;
       });
@@ -201,6 +199,16 @@ const world& the_world() {
   return w;
 }
 
+/// One recorded test run through kernel O: the ray and the vertices read through its indices,
+/// the ray's tmax as it was at the test. The timed loops and the exit check both use it.
+template <class O>
+inline rtri::hit<float> replay(const world& w, const test_case& c) {
+  rtri::ray<float> r = w.rays[c.ray];
+  r.tmax = c.tmax;
+  const auto& f = w.m.faces[c.face];
+  return call<O>(r, w.m.vertices[f[0]], w.m.vertices[f[1]], w.m.vertices[f[2]]);
+}
+
 template <class O>
 void run_trace(benchmark::State& state, bool shadow, bool in_order) {
   const world& w = the_world();
@@ -209,10 +217,7 @@ void run_trace(benchmark::State& state, bool shadow, bool in_order) {
   long hits = 0;
   for (auto _ : state) {
     for (const test_case& c : cs) {
-      rtri::ray<float> r = w.rays[c.ray];
-      r.tmax = c.tmax;
-      const auto& f = w.m.faces[c.face];
-      const rtri::hit<float> h = call<O>(r, w.m.vertices[f[0]], w.m.vertices[f[1]], w.m.vertices[f[2]]);
+      const rtri::hit<float> h = replay<O>(w, c);
       benchmark::DoNotOptimize(h);
       hits += h.hit;
     }
@@ -301,18 +306,24 @@ class table_reporter : public benchmark::ConsoleReporter {
   }
 };
 
+long hits_of(const std::vector<test_case>& cs) {
+  long n = 0;
+  for (const test_case& c : cs) n += c.hit;
+  return n;
+}
+
 void print_table() {
   const world& w = the_world();
   std::printf("\nscene: %zu triangles, %zu BVH nodes; %zu primary rays, %.1f %% of them hit; %zu tests "
               "(%.1f per ray), %.1f %% of them hits (exact mode)\n",
               w.m.faces.size(), w.tree.node_count(), w.primaries, 100.0 * double(w.rays_hit) / double(w.primaries),
               w.trace.size(), double(w.trace.size()) / double(w.primaries),
-              100.0 * double(w.trace_hits) / double(w.trace.size()));
+              100.0 * double(hits_of(w.trace)) / double(w.trace.size()));
   const std::size_t ns = w.rays.size() - w.primaries;
   std::printf("shadow rays: %zu (one per primary hit), %.1f %% of them blocked; %zu tests (%.1f per ray), "
               "%.1f %% of them hits\n",
               ns, 100.0 * double(w.shadow_blocked) / double(ns), w.shadow_trace.size(),
-              double(w.shadow_trace.size()) / double(ns), 100.0 * double(w.shadow_hits) / double(w.shadow_trace.size()));
+              double(w.shadow_trace.size()) / double(ns), 100.0 * double(hits_of(w.shadow_trace)) / double(w.shadow_trace.size()));
   std::printf("\n| benchmark | ns per test (trace) or per ray (render) | ratio to fast there | hit rate |\n|---|---:|---:|---:|\n");
   for (const auto& [name, r] : g_rows) {
     const std::size_t a = name.find('/'), b = name.find('/', a + 1);
@@ -374,12 +385,7 @@ int main(int argc, char** argv) {
   const world& w = the_world();
   long differ = 0;
   for (const auto* cs : {&w.trace, &w.shadow_trace}) {
-    for (const test_case& c : *cs) {
-      rtri::ray<float> r = w.rays[c.ray];
-      r.tmax = c.tmax;
-      const auto& f = w.m.faces[c.face];
-      differ += rtri::intersect<exact>(r, w.m.vertices[f[0]], w.m.vertices[f[1]], w.m.vertices[f[2]]).hit != c.hit;
-    }
+    for (const test_case& c : *cs) differ += replay<exact>(w, c).hit != c.hit;
   }
   if (differ != 0) {
     std::fprintf(stderr, "scene_bench: %ld replayed tests differ from the recording\n", differ);

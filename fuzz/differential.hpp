@@ -29,12 +29,13 @@
 // Where every |U*|, |V*|, |W*| > ε (and, for double input, hypothesis H2 holds for the computed
 // sheared coordinates, and 2^-1010 ≤ |D_z| ≤ 2^1010, den within [2^-1010, 2^1010] and
 // (s + 3ε)·m_z ≤ 2^1010, so that den and q·det ≈ 1/D_z stay normal and T_n does not overflow;
-// its underflow is covered by X), the triangle decision and culling are the exact ones; where moreover
-// tmin + Δt + X ≤ t* ≤ tmax − Δt − X the case must hit, and where t* < tmin − Δt − 2E − 2X − m_b
-// or t* > tmax + Δt + 2E + 2X + m_b it must miss. A watertight hit's t is within Δt + 2E + 2X
-// (+ its rounding to T) of the exact t where that is defined. Invariants (finite t in the interval, u, v ≥ 0, NaN is a
-// miss, ...) are the robustness target's. The checks are run-time loops over options.hpp's tables
-// (fast_sets, set_of): only the kernel calls are compiled per option set.
+// its underflow is covered by X), the triangle decision and culling are the exact ones; where
+// moreover tmin + Δt + X ≤ t* ≤ tmax − Δt − X the case must hit, and where
+// t* < tmin − Δt − 2E − 2X − m_b or t* > tmax + Δt + 2E + 2X + m_b it must miss. A watertight
+// hit's t is within Δt + 2E + 2X (+ its rounding to T) of the exact t where that is defined.
+// Invariants (finite t in the interval, u, v ≥ 0, NaN is a miss, ...) are the robustness target's.
+// The checks are run-time loops over options.hpp's tables (fast_sets, set_of): only the kernel
+// calls are compiled per option set.
 #pragma once
 
 #include <cmath>
@@ -288,7 +289,8 @@ watertight_band<T> watertight_band_of(const tri_input<T>& c, const rtri_oracle::
   // loses its relative accuracy. The margins 2^∓1010 are those of the den test below, as the
   // property suite's band has [2^-1020, 2^1020] (tests/property/watertight_band.hpp). Float input
   // always passes (2^-149 ≤ |D_z| < 2^128, Lemma R).
-  if (Dz < rtri_test::pow2(-1010) || Dz > rtri_test::pow2(1010)) return b;
+  const rational small = rtri_test::pow2(-1010), big = rtri_test::pow2(1010);  // the margins
+  if (Dz < small || Dz > big) return b;
   const rational u = rtri_test::unit_roundoff<T>(), lambda = rtri_test::denorm_min<T>();
   const rational delta = 6 * u * m + lambda * (m + 1);
   const rational eps = 2 * delta * (4 * m + delta);
@@ -315,8 +317,7 @@ watertight_band<T> watertight_band_of(const tri_input<T>& c, const rtri_oracle::
   // while det and den were normal, and the kernel missed; tests/fuzz_replay,
   // FuzzBandWatertight.*; the property band's "(H2) step 6: T_n near overflow").
   const rational lo = (s - 3 * eps) * Dz, hi = (s + 3 * eps) * Dz;
-  if (lo < rtri_test::pow2(-1010) || hi > rtri_test::pow2(1010) || s + 3 * eps > rtri_test::pow2(1010) ||
-      (s + 3 * eps) * mz > rtri_test::pow2(1010)) {
+  if (lo < small || hi > big || s + 3 * eps > big || (s + 3 * eps) * mz > big) {
     b.decided = false;
     return b;
   }
